@@ -5,7 +5,9 @@
 #include <cstddef>
 #include <filesystem>
 #include <set>
+#include <span>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <vector>
 
@@ -185,6 +187,16 @@ void validate_sensor(const SensorSpec& s, const std::string& p) {
     }
   }
   in_range(p + ".rate_hz", s.rate_hz, 0, true, 1000, false);
+  const std::span<const std::string_view> effects = noise_effect_names(s.type);
+  for (const auto& [name, on] : s.noise_effects) {
+    if (std::find(effects.begin(), effects.end(), name) != effects.end()) continue;
+    std::vector<std::string> known(effects.begin(), effects.end());
+    std::string rule = "unknown noise effect '" + name + "' for a " + s.type;
+    rule += known.empty() ? " (it has none)" : "; known: " + join(known, ", ");
+    const std::string guess = closest_match(name, known);
+    if (!guess.empty()) rule += ", did you mean '" + guess + "'?";
+    fail(p + ".noise_effects." + name, rule);
+  }
   if (s.fx_px) positive(p + ".fx_px", *s.fx_px);
   if (s.fy_px) positive(p + ".fy_px", *s.fy_px);
   if (s.cx_px) finite(p + ".cx_px", *s.cx_px);

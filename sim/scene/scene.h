@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -66,6 +67,9 @@ struct SensorSpec {
   // calibrated X_MB = true X_MB * error, the error in the sensor body frame.
   std::array<double, 3> calibration_error_xyz_m{0, 0, 0};
   std::array<double, 3> calibration_error_rpy_deg{0, 0, 0};
+  // Noise effects switched by name (sim/sensors/sensor_catalog.h noise_effect_names); an effect
+  // not named keeps its default (on). Sorted by name, so a written scene reads back the same.
+  std::map<std::string, bool> noise_effects;
 
   bool operator==(const SensorSpec&) const = default;  // field by field (tests, round trips)
 };

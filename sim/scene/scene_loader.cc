@@ -450,6 +450,21 @@ class Loader {
 
   // ---- maps -----------------------------------------------------------------------------------
 
+  // A map of names to booleans (noise_effects); the names are checked by validate().
+  std::map<std::string, bool> flags(const Node& n, const std::string& path) {
+    std::map<std::string, bool> out;
+    if (n.kind == Node::Kind::Null) return out;
+    if (n.kind != Node::Kind::Map)
+      fail(n, path, "expected a map of name: true|false, got " + describe(n));
+    for (const Entry& e : n.entries) {
+      const std::string p = join_path(path, e.key);
+      if (out.count(e.key) != 0) throw SceneError(where(e), p, "duplicate key '" + e.key + "'");
+      locations_[p] = where(e.value);
+      out[e.key] = boolean(e.value, p);
+    }
+    return out;
+  }
+
   struct Field {
     const char* name;
     std::function<void(const Node&, const std::string&)> set;
@@ -633,6 +648,8 @@ class Loader {
                [&](const Node& n, const std::string& q) {
                  s.calibration_error_rpy_deg = numbers<3>(n, q);
                }},
+              {"noise_effects",
+               [&](const Node& n, const std::string& q) { s.noise_effects = flags(n, q); }},
           });
       if (!has_resolution) s.resolution = default_resolution(s.type);
       if (!has_rate) s.rate_hz = default_rate_hz(s.type);

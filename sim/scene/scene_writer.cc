@@ -188,6 +188,10 @@ std::string scene_to_yaml(const Scene& scene) {
       if (c.range_m) w.line(4, "range_m", flow(*c.range_m));
       w.line(4, "calibration_error_xyz_m", flow(c.calibration_error_xyz_m));
       w.line(4, "calibration_error_rpy_deg", flow(c.calibration_error_rpy_deg));
+      if (!c.noise_effects.empty()) {
+        w.section(4, "noise_effects");
+        for (const auto& [name, on] : c.noise_effects) w.line(6, name, on ? "true" : "false");
+      }
     }
   }
 

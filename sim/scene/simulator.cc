@@ -51,8 +51,17 @@ Params camera_params(const SensorSpec& spec, bool noise) {
   return p;
 }
 
+// The scene's named noise switches (validated against the sensor type by the scene loader).
+template <typename Effects>
+void apply_noise_effects(const SensorSpec& spec, Effects& effects) {
+  for (const auto& [name, on] : spec.noise_effects) {
+    if (bool* flag = effects.find(name)) *flag = on;
+  }
+}
+
 KinectV1Params kinect_params(const SensorSpec& spec, bool noise) {
   KinectV1Params p = camera_params<KinectV1Params>(spec, noise);
+  apply_noise_effects(spec, p.effects);
   p.mode =
       spec.mode.value_or("default") == "near" ? KinectRangeMode::kNear : KinectRangeMode::kDefault;
   if (spec.range_m) {
@@ -63,7 +72,9 @@ KinectV1Params kinect_params(const SensorSpec& spec, bool noise) {
 }
 
 TofSr4000Params tof_params(const SensorSpec& spec, bool noise) {
-  return camera_params<TofSr4000Params>(spec, noise);
+  TofSr4000Params p = camera_params<TofSr4000Params>(spec, noise);
+  apply_noise_effects(spec, p.effects);
+  return p;
 }
 
 // Samples a supersampled image at the centre sample of each k x k block.
@@ -344,6 +355,7 @@ void Simulator::build_scalar_sensor(const SensorSpec& spec) {
     if (spec.type == "ir_sharp") {
       IrSharpParams p;
       p.noise = info.noise;
+      apply_noise_effects(spec, p.effects);
       model->ir.emplace(p);
       model->ir_state = model->ir->make_state(scene_.seed, "sensors." + spec.id);
       info.rate_hz = 1.0 / p.period_mean_s;
@@ -355,6 +367,7 @@ void Simulator::build_scalar_sensor(const SensorSpec& spec) {
       WheelOdometerParams p;
       p.rate_hz = spec.rate_hz;
       p.noise = info.noise;
+      for (const auto& [name, on] : spec.noise_effects) p.set_noise_effect(name, on);
       WheelOdometer odometer(p, scene_.seed, "sensors." + spec.id);
       RollatorWheels wheels(physics_->params().rollator_params, RollatorWheelsParams{},
                             scene_.seed);

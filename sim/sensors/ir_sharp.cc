@@ -53,6 +53,15 @@ bool is_hit(double d, double max_m) { return std::isfinite(d) && d > 0.0 && d <=
 
 }  // namespace
 
+bool* IrSharpEffects::find(std::string_view name) {
+  if (name == "voltage_noise") return &voltage_noise;
+  if (name == "timing_jitter") return &timing_jitter;
+  if (name == "beam_spread") return &beam_spread;
+  if (name == "fold_back") return &fold_back;
+  if (name == "adc_quantisation") return &adc_quantisation;
+  return nullptr;
+}
+
 void IrSharpParams::validate() const {
   if (!(beam_half_angle_rad >= 0 && beam_half_angle_rad <= deg_to_rad(30))) {
     throw ParamError("beam_half_angle_rad", "must be in [0, 30 deg]");

@@ -63,6 +63,11 @@ struct IrSharpEffects {
   bool beam_spread = true;       // the weighted cone of rays; off: the axis ray alone
   bool fold_back = true;         // the voltage falls below peak_distance_m; off: held at the peak
   bool adc_quantisation = true;  // the ADC's counts; off: the analogue voltage as is
+
+  static constexpr std::array<std::string_view, 5> kNames = {
+      "voltage_noise", "timing_jitter", "beam_spread", "fold_back", "adc_quantisation"};
+  // The flag called `name` (one of kNames); nullptr when there is no such effect.
+  bool* find(std::string_view name);
 };
 
 struct IrSharpParams {

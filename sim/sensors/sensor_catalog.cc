@@ -2,6 +2,11 @@
 
 #include <array>
 
+#include "sim/sensors/ir_sharp.h"
+#include "sim/sensors/kinect_v1.h"
+#include "sim/sensors/tof_sr4000.h"
+#include "sim/sensors/wheel_odometer.h"
+
 namespace gaitbench::sim {
 namespace {
 
@@ -35,6 +40,14 @@ const SensorTypeInfo* find_sensor_type(std::string_view type) {
     if (info.type == type) return &info;
   }
   return nullptr;
+}
+
+std::span<const std::string_view> noise_effect_names(std::string_view type) {
+  if (type == "kinect_v1") return KinectV1Noise::kNames;
+  if (type == "tof_sr4000") return TofSr4000Effects::kNames;
+  if (type == "ir_sharp") return IrSharpEffects::kNames;
+  if (type == "wheel_odometer") return wheel_odometer_noise_effects();
+  return {};
 }
 
 }  // namespace gaitbench::sim

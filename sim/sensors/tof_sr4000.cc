@@ -91,6 +91,17 @@ struct SampleField {
 
 }  // namespace
 
+bool* TofSr4000Effects::find(std::string_view name) {
+  if (name == "depth_noise") return &depth_noise;
+  if (name == "accuracy_offset") return &accuracy_offset;
+  if (name == "mixed_pixels") return &mixed_pixels;
+  if (name == "illumination_falloff") return &illumination_falloff;
+  if (name == "incidence") return &incidence;
+  if (name == "phase_wrap") return &phase_wrap;
+  if (name == "confidence_threshold") return &confidence_threshold;
+  return nullptr;
+}
+
 void TofSr4000Params::validate() const {
   if (width != 176 || height != 144) {
     throw ParamError("resolution",

@@ -71,6 +71,12 @@ struct TofSr4000Effects {
   bool incidence = true;             // cos(incidence angle) on the amplitude
   bool phase_wrap = true;            // readings modulo the ambiguity range; off: unwrapped
   bool confidence_threshold = true;  // pixels with amplitude < min_amplitude read 0
+
+  static constexpr std::array<std::string_view, 7> kNames = {
+      "depth_noise", "accuracy_offset", "mixed_pixels",        "illumination_falloff",
+      "incidence",   "phase_wrap",      "confidence_threshold"};
+  // The flag called `name` (one of kNames); nullptr when there is no such effect.
+  bool* find(std::string_view name);
 };
 
 struct TofSr4000Params {

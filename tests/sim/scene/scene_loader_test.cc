@@ -271,6 +271,28 @@ TEST_F(SceneLoaderTest, UnknownKeys) {
                 "'wheel_radius_m'?");
 }
 
+TEST_F(SceneLoaderTest, NoiseEffectsAreSwitchedByName) {
+  const std::string text =
+      "sensors:\n  k:\n    type: kinect_v1\n    noise_effects: {axial: false, shadows: false}\n";
+  const Scene s = load_scene(write("scene.yaml", text), {"sensors.k.noise_effects.holes=false"});
+  const std::map<std::string, bool> expected{
+      {"axial", false}, {"holes", false}, {"shadows", false}};
+  EXPECT_EQ(s.sensors[0].noise_effects, expected);
+  // Names are the sensor type's own; a misspelt one is caught where it was written.
+  EXPECT_EQ(error_of("sensors:\n  k:\n    type: kinect_v1\n    noise_effects: {axail: false}\n"),
+            at() +
+                ":4:28: sensors.k.noise_effects.axail: unknown noise effect 'axail' for a "
+                "kinect_v1; known: quantisation, axial, lateral, shadows, window, holes, timing, "
+                "did you mean 'axial'?");
+  EXPECT_EQ(
+      error_of("sensors:\n  t:\n    type: tof_sr4000\n", {"sensors.t.noise_effects.axial=false"}),
+      "--set sensors.t.noise_effects.axial=false: sensors.t.noise_effects.axial: unknown noise "
+      "effect 'axial' for a tof_sr4000; known: depth_noise, accuracy_offset, mixed_pixels, "
+      "illumination_falloff, incidence, phase_wrap, confidence_threshold");
+  EXPECT_EQ(error_of("sensors:\n  k:\n    type: kinect_v1\n    noise_effects: {axial: maybe}\n"),
+            at() + ":4:28: sensors.k.noise_effects.axial: expected true or false, got 'maybe'");
+}
+
 TEST_F(SceneLoaderTest, DuplicateKeys) {
   EXPECT_EQ(error_of("seed: 1\nname: x\nseed: 2\n"),
             at() + ":3:1: seed: duplicate key 'seed' (first at line 1, column 1)");
@@ -642,6 +664,7 @@ TEST_F(SceneLoaderTest, RoundTripOfEveryFieldAndAwkwardValues) {
   SensorSpec ir;
   ir.id = "1r";  // an id that starts with a digit
   ir.type = "ir_sharp";
+  ir.noise_effects = {{"fold_back", false}, {"beam_spread", true}};
   s.sensors.push_back(ir);
   TargetSpec t;
   t.type = "mesh";

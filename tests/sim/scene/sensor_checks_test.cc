@@ -92,6 +92,36 @@ TEST(SensorChecksTest, KinectWallAxialNoiseFollowsNguyen) {
   }
 }
 
+// An effect switched off by name is gone and the others stay: without axial noise a wall square to
+// the camera reads the same disparity level in every frame (lateral shifts only move pixels along
+// a plane of constant depth).
+TEST(SensorChecksTest, KinectNoiseEffectsSwitchOffByName) {
+  for (const bool axial : {true, false}) {
+    Simulator simulator(check_scene(
+        "kinect_wall.yaml", {"targets.0.distance_m=2", "sensors.kinect.noise_effects.axial=" +
+                                                           std::string(axial ? "true" : "false")}));
+    DepthFrame first, frame;
+    simulator.render_depth_frame(0, 0, first);
+    int changed = 0, compared = 0;
+    for (int f = 1; f < 5; ++f) {
+      simulator.render_depth_frame(0, f, frame);
+      for (int v = 200; v < 280; ++v) {
+        for (int u = 280; u < 360; ++u) {
+          if (frame.depth_mm.at(u, v) == 0 || first.depth_mm.at(u, v) == 0) continue;
+          ++compared;
+          changed += frame.depth_mm.at(u, v) != first.depth_mm.at(u, v) ? 1 : 0;
+        }
+      }
+    }
+    ASSERT_GT(compared, 20000);
+    if (axial) {
+      EXPECT_GT(changed, compared / 4);  // 6 mm sigma against 11.5 mm levels: most pixels move
+    } else {
+      EXPECT_EQ(changed, 0);
+    }
+  }
+}
+
 TEST(SensorChecksTest, KinectWallTooNearGivesNoReading) {
   Simulator simulator(check_scene("kinect_wall.yaml", {"targets.0.distance_m=0.5"}));
   DepthFrame frame;
