@@ -291,6 +291,8 @@ void Simulator::build_targets() {
         throw InputError(key + ".frame: no sensor '" + t.frame + "'");
       }
     }
+    // Every target is in the Bullet world too, so the IR rangers' rays meet it.
+    const bool on_rollator = object.attachment == Attachment::kRollator;
     if (t.type == "plane") {
       object.mesh = make_quad(t.plane_size_m[0], t.plane_size_m[1], label::kTarget, 16);
       // In a sensor frame: square to the view axis (body x) at distance_m, turned by angle_deg
@@ -302,20 +304,17 @@ void Simulator::build_targets() {
                       : pose_from_spec(t.xyz_m, t.rpy_deg);
       object.X_AM = X_AF * X_FM;
       // The plane as a thin box in the Bullet world, its front face on the plane (IR rangers).
-      if (object.attachment == Attachment::kWorld) {
-        physics_->add_box(
-            object.X_AM * make_pose(Eigen::Vector3d(0, 0, -0.005), Eigen::Matrix3d::Identity()),
-            Eigen::Vector3d(t.plane_size_m[0], t.plane_size_m[1], 0.01), label::kTarget);
-      }
+      physics_->add_box(
+          object.X_AM * make_pose(Eigen::Vector3d(0, 0, -0.005), Eigen::Matrix3d::Identity()),
+          Eigen::Vector3d(t.plane_size_m[0], t.plane_size_m[1], 0.01), label::kTarget, on_rollator);
     } else if (t.type == "box") {
       object.mesh = make_box(vec(t.size_m), label::kTarget);
       object.X_AM = X_AF * pose_from_spec(t.xyz_m, t.rpy_deg);
-      if (object.attachment == Attachment::kWorld) {
-        physics_->add_box(object.X_AM, vec(t.size_m), label::kTarget);
-      }
+      physics_->add_box(object.X_AM, vec(t.size_m), label::kTarget, on_rollator);
     } else if (t.type == "sphere") {
       object.mesh = make_sphere(t.radius_m, label::kTarget, 96, 48);
       object.X_AM = X_AF * pose_from_spec(t.xyz_m, t.rpy_deg);
+      physics_->add_sphere(object.X_AM, t.radius_m, label::kTarget, on_rollator);
     } else if (t.type == "mesh") {
       // Relative to the scene file, as the scene's validation resolved it.
       std::filesystem::path file = t.file;
@@ -324,6 +323,7 @@ void Simulator::build_targets() {
       }
       object.mesh = load_obj_mesh(file, t.scale, label::kTarget);
       object.X_AM = X_AF * pose_from_spec(t.xyz_m, t.rpy_deg);
+      physics_->add_mesh(object.X_AM, object.mesh, label::kTarget, on_rollator);
     } else {
       throw InputError(key + ".type: '" + t.type + "' targets are not supported in this version");
     }

@@ -254,7 +254,37 @@ struct RoundCone {
   }
 };
 
-enum class Shape : uint8_t { kHalfSpace, kBox, kCylinder, kRoundCone };
+// The nearest front or back face of a triangle mesh along a ray, exact in double precision
+// (Moller-Trumbore) over the triangles Bullet's BVH hands over.
+struct NearestTriangle final : btTriangleCallback {
+  Eigen::Vector3d o, d;
+  double t_max = kInf;
+  double best_t = kInf;
+  Eigen::Vector3d best_n = Eigen::Vector3d::UnitZ();
+
+  void processTriangle(btVector3* tri, int /*part*/, int /*index*/) override {
+    const Eigen::Vector3d a(tri[0].x(), tri[0].y(), tri[0].z());
+    const Eigen::Vector3d e1 = Eigen::Vector3d(tri[1].x(), tri[1].y(), tri[1].z()) - a;
+    const Eigen::Vector3d e2 = Eigen::Vector3d(tri[2].x(), tri[2].y(), tri[2].z()) - a;
+    const Eigen::Vector3d p = d.cross(e2);
+    const double det = e1.dot(p);
+    if (std::abs(det) < 1e-18) return;  // parallel or degenerate
+    const double inv = 1.0 / det;
+    const Eigen::Vector3d w = o - a;
+    const double bu = w.dot(p) * inv;
+    if (bu < 0.0 || bu > 1.0) return;
+    const Eigen::Vector3d q = w.cross(e1);
+    const double bv = d.dot(q) * inv;
+    if (bv < 0.0 || bu + bv > 1.0) return;
+    const double t = e2.dot(q) * inv;
+    if (t < 0.0 || t > t_max || t >= best_t) return;
+    best_t = t;
+    const Eigen::Vector3d n = e1.cross(e2).normalized();
+    best_n = n.dot(d) > 0.0 ? Eigen::Vector3d(-n) : n;  // facing the ray
+  }
+};
+
+enum class Shape : uint8_t { kHalfSpace, kBox, kCylinder, kRoundCone, kSphere, kTriangleMesh };
 
 // One solid of an object, in the object's frame O.
 struct Primitive {
@@ -262,6 +292,8 @@ struct Primitive {
   Pose X_PO = Pose::Identity();  // object frame into the primitive's frame (box, cylinder)
   Eigen::Vector3d half = Eigen::Vector3d::Zero();  // box half extents; cylinder (r, r, half length)
   RoundCone cone;                                  // round cone, in the object frame
+  double radius = 0.0;                             // sphere, centred on the object frame
+  btBvhTriangleMeshShape* mesh = nullptr;          // triangle mesh, in the object frame
 
   bool hit(const Eigen::Vector3d& o_O, const Eigen::Vector3d& d_O, double t_max, double& t,
            Eigen::Vector3d& n_O) const {
@@ -270,6 +302,26 @@ struct Primitive {
         return hit_half_space(o_O, d_O, t_max, t, n_O);
       case Shape::kRoundCone:
         return cone.hit(o_O, d_O, t_max, t, n_O);
+      case Shape::kSphere: {
+        if (o_O.squaredNorm() <= radius * radius) return false;
+        double tt = 0.0;
+        if (!hit_sphere(Eigen::Vector3d::Zero(), radius, o_O, d_O, tt) || !(tt <= t_max))
+          return false;
+        t = tt;
+        n_O = (o_O + tt * d_O) / radius;
+        return true;
+      }
+      case Shape::kTriangleMesh: {
+        NearestTriangle nearest;
+        nearest.o = o_O;
+        nearest.d = d_O;
+        nearest.t_max = t_max;
+        mesh->performRaycast(&nearest, to_bt(o_O), to_bt(o_O + t_max * d_O));
+        if (!(nearest.best_t <= t_max)) return false;
+        t = nearest.best_t;
+        n_O = nearest.best_n;
+        return true;
+      }
       case Shape::kBox:
       case Shape::kCylinder: {
         const Eigen::Vector3d o = X_PO * o_O;
@@ -502,7 +554,16 @@ struct PhysicsWorld::Impl {
 
   int rollator_object = -1;
   std::array<int, kSegmentCount> segment_object{};
-  size_t box_count = 0;
+  // Targets fixed to the rollator (object index, X_RO), moved with it by pose_rollator().
+  std::vector<std::pair<int, Pose>> rollator_fixed;
+  Pose X_WR_now = Pose::Identity();  // the rollator frame at the last update()
+  // Triangle meshes' vertex and index arrays, which Bullet's mesh shapes reference.
+  struct MeshData {
+    std::vector<btScalar> vertices;
+    std::vector<int> indices;
+    std::unique_ptr<btTriangleIndexVertexArray> array;
+  };
+  std::vector<std::unique_ptr<MeshData>> meshes;
   std::vector<Support> supports;
 
   // The rollator's cylinders (children of its compound) and the segment proxies, as Bullet
@@ -602,18 +663,54 @@ struct PhysicsWorld::Impl {
     return index;
   }
 
-  size_t add_static_box(const Pose& X_WB, const Eigen::Vector3d& size, uint8_t label) {
+  void add_static_box(const Pose& X_AB, const Eigen::Vector3d& size, uint8_t label,
+                      bool on_rollator = false) {
     if (!(size.array() > 0.0).all() || !size.allFinite()) {
       throw ParamError("size_m", "box edges must be > 0");
     }
-    check_rigid(X_WB, "X_WB");
     auto& shape = own(std::make_unique<btBoxShape>(to_bt(0.5 * size)));
     shape.setMargin(std::min(kMargin, 0.25 * size.minCoeff()));
     Primitive box;
     box.shape = Shape::kBox;
     box.half = 0.5 * size;
-    add_object(label, {box}, shape, X_WB, false);
-    return box_count++;
+    add_target(label, box, shape, X_AB, on_rollator);
+  }
+
+  void add_sphere(const Pose& X_AS, double radius, uint8_t label, bool on_rollator) {
+    if (!(radius > 0.0) || !std::isfinite(radius)) throw ParamError("radius_m", "must be > 0");
+    auto& shape = own(std::make_unique<btSphereShape>(radius));
+    Primitive sphere;
+    sphere.shape = Shape::kSphere;
+    sphere.radius = radius;
+    add_target(label, sphere, shape, X_AS, on_rollator);
+  }
+
+  void add_mesh(const Pose& X_AM, const TriangleMesh& mesh, uint8_t label, bool on_rollator) {
+    if (mesh.triangle_count() == 0) throw ParamError("mesh", "has no triangles");
+    auto data = std::make_unique<MeshData>();
+    data->vertices.reserve(3 * mesh.vertex_count());
+    for (const Eigen::Vector3f& p : mesh.positions) {
+      for (int i = 0; i < 3; ++i) data->vertices.push_back(static_cast<btScalar>(p[i]));
+    }
+    data->indices.assign(mesh.indices.begin(), mesh.indices.end());
+    data->array = std::make_unique<btTriangleIndexVertexArray>(
+        static_cast<int>(mesh.triangle_count()), data->indices.data(), 3 * sizeof(int),
+        static_cast<int>(mesh.vertex_count()), data->vertices.data(), 3 * sizeof(btScalar));
+    auto& shape = own(std::make_unique<btBvhTriangleMeshShape>(data->array.get(), true));
+    meshes.push_back(std::move(data));
+    Primitive prim;
+    prim.shape = Shape::kTriangleMesh;
+    prim.mesh = &shape;
+    add_target(label, prim, shape, X_AM, on_rollator);
+  }
+
+  // A static target in the world (X_AO = X_WO), or fixed to the rollator (X_AO = X_RO).
+  void add_target(uint8_t label, const Primitive& prim, btCollisionShape& shape, const Pose& X_AO,
+                  bool on_rollator) {
+    check_rigid(X_AO, "X_AO");
+    const Pose X_WO = on_rollator ? X_WR_now * X_AO : X_AO;
+    const int index = add_object(label, {prim}, shape, X_WO, on_rollator);
+    if (on_rollator) rollator_fixed.emplace_back(index, X_AO);
   }
 
   void build_rollator() {
@@ -698,6 +795,13 @@ struct PhysicsWorld::Impl {
 
   void update(const MotionState& state) {
     if (rollator_object >= 0) pose_rollator(state.X_WR);
+    // Targets fixed to the rollator frame move with it, whether or not a rollator is built there
+    // (a sensor can ride the frame of an overground walk).
+    X_WR_now = state.X_WR;
+    for (const auto& [index, X_RO] : rollator_fixed) {
+      const Pose X_WO = state.X_WR * X_RO;
+      move_object(index, X_WO, to_bt(X_WO));
+    }
     if (body == nullptr || !params.subject) return;
     for (int s = 0; s < kSegmentCount; ++s) {
       const auto su = static_cast<size_t>(s);
@@ -867,8 +971,18 @@ const std::array<SegmentProxy, kSegmentCount>& PhysicsWorld::segment_proxies() c
   return impl_->proxies;
 }
 
-size_t PhysicsWorld::add_box(const Pose& X_WB, const Eigen::Vector3d& size_m, uint8_t label) {
-  return impl_->add_static_box(X_WB, size_m, label);
+void PhysicsWorld::add_box(const Pose& X_AB, const Eigen::Vector3d& size_m, uint8_t label,
+                           bool on_rollator) {
+  impl_->add_static_box(X_AB, size_m, label, on_rollator);
+}
+
+void PhysicsWorld::add_sphere(const Pose& X_AS, double radius_m, uint8_t label, bool on_rollator) {
+  impl_->add_sphere(X_AS, radius_m, label, on_rollator);
+}
+
+void PhysicsWorld::add_mesh(const Pose& X_AM, const TriangleMesh& mesh, uint8_t label,
+                            bool on_rollator) {
+  impl_->add_mesh(X_AM, mesh, label, on_rollator);
 }
 
 void PhysicsWorld::update(const MotionState& state) { impl_->update(state); }

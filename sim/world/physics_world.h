@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "sim/body/anthropometry.h"
+#include "sim/core/mesh.h"
 #include "sim/core/pose.h"
 #include "sim/motion/motion_model.h"
 #include "sim/world/rollator.h"
@@ -165,9 +166,15 @@ class PhysicsWorld {
   // Valid when has_subject().
   const std::array<SegmentProxy, kSegmentCount>& segment_proxies() const;
 
-  // Adds a static box (a scene target) with its centre and axes at X_WB; returns its index among
-  // the static boxes (treadmill, table and chair boxes come first).
-  size_t add_box(const Pose& X_WB, const Eigen::Vector3d& size_m, uint8_t label);
+  // Static scene targets, for the ray queries: a box (centre and axes at X_AB), a sphere (centre
+  // at X_AS) or a triangle mesh (its own frame at X_AM, rays hit its triangles exactly). A is the
+  // world, or with on_rollator the rollator frame (X_WR of update(), with or without a rollator
+  // built): such a target moves with it. Throws ParamError for an empty shape.
+  void add_box(const Pose& X_AB, const Eigen::Vector3d& size_m, uint8_t label,
+               bool on_rollator = false);
+  void add_sphere(const Pose& X_AS, double radius_m, uint8_t label, bool on_rollator = false);
+  void add_mesh(const Pose& X_AM, const TriangleMesh& mesh, uint8_t label,
+                bool on_rollator = false);
 
   // Poses the rollator (state.X_WR) and the body proxies (state.body.X_WS). Allocation-free.
   void update(const MotionState& state);

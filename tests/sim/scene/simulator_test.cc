@@ -184,6 +184,21 @@ TEST(SimulatorTest, ObjMeshTargetsAreRendered) {
   EXPECT_EQ(frame.labels.at(320, 240), label::kTarget);
   EXPECT_NEAR(frame.depth_mm.at(320, 240), 1800, 1);
   EXPECT_EQ(frame.labels.at(5, 5), label::kBackground);
+  // The same cube is in the Bullet world: an IR ranger in the Kinect's place, beam along its view,
+  // reads its front face, moved to 1.0 m (the clean fit of the voltage curve, within 10 %).
+  {
+    Simulator ir_simulator(
+        load_scene((dir / "scene.yaml").string(),
+                   {"sensors.kinect.type=ir_sharp",
+                    "targets=[{type: mesh, frame: kinect, file: cube.obj, scale: 0.2, xyz_m: [1.2, "
+                    "0, 0]}]"}),
+        clean);
+    ASSERT_EQ(ir_simulator.scalar_sensors().size(), 1u);
+    ScalarReading reading;
+    ir_simulator.read_scalar(0, 3, reading);
+    EXPECT_TRUE(reading.valid);
+    EXPECT_NEAR(reading.distance_m, 1.0, 0.1);
+  }
   EXPECT_THROW(
       Simulator(
           load_scene((dir / "scene.yaml").string(),

@@ -66,6 +66,43 @@ TEST(PhysicsWorldTest, RayHitsTheFloorAtTheAnalyticDistance) {
   EXPECT_FALSE(world.ray_cast(o, Eigen::Vector3d::Zero(), 1.0));
 }
 
+// Spheres and triangle meshes (OBJ targets) are in the world for rays, exactly; targets fixed to
+// the rollator frame follow it.
+TEST(PhysicsWorldTest, RayHitsSpheresMeshesAndRollatorFixedTargets) {
+  PhysicsWorld world(only_floor(), nullptr);
+  world.add_sphere(make_pose_xyz_rpy({2.0, 0.0, 1.0}, {0, 0, 0}), 0.25, label::kTarget);
+  // A closed box mesh (12 triangles), turned 30 deg about z.
+  const Pose X_WM = make_pose_xyz_rpy({0.0, 3.0, 1.0}, {0, 0, deg_to_rad(30)});
+  world.add_mesh(X_WM, make_box({0.4, 0.6, 0.8}, label::kTarget), label::kTarget);
+  // A 0.2 m cube 1 m ahead of the rollator origin, 0.5 m up.
+  world.add_box(make_pose_xyz_rpy({1.0, 0.0, 0.5}, {0, 0, 0}), {0.2, 0.2, 0.2}, label::kTarget,
+                true);
+
+  auto hit = world.ray_cast({0.0, 0.1, 1.0}, Eigen::Vector3d::UnitX(), 5.0);
+  ASSERT_TRUE(hit);  // the sphere, 0.1 m off its centre line
+  EXPECT_NEAR(hit->distance_m, 2.0 - std::sqrt(0.25 * 0.25 - 0.1 * 0.1), kTol);
+  EXPECT_EQ(hit->label, label::kTarget);
+  EXPECT_NEAR(hit->n_W.norm(), 1.0, 1e-12);
+  EXPECT_LT(hit->n_W.x(), -0.9);
+
+  // Along the mesh's own -y axis onto its +y face (0.3 m from its centre), from 2 m away.
+  const Eigen::Vector3d o_M(0.05, 2.0, -0.1);
+  hit = world.ray_cast(X_WM * o_M, X_WM.linear() * -Eigen::Vector3d::UnitY(), 5.0);
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->distance_m, 2.0 - 0.3, kTol);
+  EXPECT_TRUE(hit->n_W.isApprox(X_WM.linear() * Eigen::Vector3d::UnitY(), 1e-9));
+
+  // The rollator-fixed cube: at the rollator's pose of the last update, not where it was.
+  MotionState state;
+  state.X_WR = make_pose_xyz_rpy({5.0, -2.0, 0.0}, {0, 0, deg_to_rad(90)});
+  world.update(state);
+  hit = world.ray_cast({5.0, -2.0 + 3.0, 0.5}, -Eigen::Vector3d::UnitY(), 5.0);
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->distance_m, 3.0 - 1.0 - 0.1, kTol);
+  EXPECT_FALSE(world.ray_cast({0.0, 0.0, 0.5}, Eigen::Vector3d::UnitX(), 1.5));
+  EXPECT_THROW(world.add_mesh(Pose::Identity(), TriangleMesh{}, label::kTarget), ParamError);
+}
+
 TEST(PhysicsWorldTest, RayHitsBoxesWithTheirLabels) {
   PhysicsWorldParams p = only_floor();
   TableParams table;
