@@ -13,6 +13,8 @@ namespace {
 
 constexpr double kSpeedOfLight = 299792458.0;  // m/s, exact (SI definition of the metre)
 constexpr float kTwoPi = static_cast<float>(2.0 * kPi);
+constexpr int kMaxSamples = 64;       // supersampling <= 8 (validate())
+constexpr float kMixSpreadM = 0.05f;  // m: below it, mixing by expansion (see process())
 
 std::string size_text(int width, int height) {
   return "[" + std::to_string(width) + ", " + std::to_string(height) + "]";
@@ -295,8 +297,15 @@ void TofSr4000::process(const DepthImageF& depth_m, const LabelImage* labels, in
       double r = 0.0;
       bool any = false;
       if (mixing) {
-        float sum_re = 0.0f;
-        float sum_im = 0.0f;
+        // The samples' returns add as phasors. Where they all lie within kMixSpread of each
+        // other the phasor sum is evaluated by its expansion about the amplitude-weighted mean
+        // range instead: phase error below (k spread)^3 / 6, 0.03 mm at 5 cm for 30 MHz, and the
+        // amplitude to second order, so the slow sin/cos/atan2 path runs on edge pixels only.
+        float ri_k[kMaxSamples];
+        float ai_k[kMaxSamples];
+        int count = 0;
+        float r_min = std::numeric_limits<float>::infinity();
+        float r_max = 0.0f;
         float sum_a = 0.0f;
         float sum_ar = 0.0f;
         for (int sy = 0; sy < k; ++sy) {
@@ -304,23 +313,43 @@ void TofSr4000::process(const DepthImageF& depth_m, const LabelImage* labels, in
             float ri = 0.0f;
             float ai = 0.0f;
             if (!field.sample(k * u + sx, k * v + sy, ri, ai)) continue;
-            const float turns = ri * inv_range;
-            const float phase = kTwoPi * (turns - std::floor(turns));
-            sum_re += ai * std::cos(phase);
-            sum_im += ai * std::sin(phase);
+            ri_k[count] = ri;
+            ai_k[count] = ai;
+            ++count;
+            r_min = std::min(r_min, ri);
+            r_max = std::max(r_max, ri);
             sum_a += ai;
             sum_ar += ai * ri;
           }
         }
         if (sum_a > 0.0f) {
           any = true;
-          amplitude = static_cast<double>(std::hypot(sum_re, sum_im) * inv_samples);
-          double phase = std::atan2(static_cast<double>(sum_im), static_cast<double>(sum_re));
-          if (phase < 0.0) phase += 2.0 * kPi;
-          r = phase / (2.0 * kPi) * range;
-          if (!fx.phase_wrap) {
-            // Unwrapped: the wrap count that brings the phase reading nearest the samples' mean.
-            const auto mean_r = static_cast<double>(sum_ar / sum_a);
+          const double mean_r = static_cast<double>(sum_ar / sum_a);
+          if (r_max - r_min < kMixSpreadM) {
+            double var = 0.0;  // amplitude-weighted variance of the range about its mean
+            for (int i = 0; i < count; ++i) {
+              const double d = static_cast<double>(ri_k[i]) - mean_r;
+              var += static_cast<double>(ai_k[i]) * d * d;
+            }
+            var /= static_cast<double>(sum_a);
+            const double wave = 2.0 * kPi / range;
+            amplitude = static_cast<double>(sum_a * inv_samples) * (1.0 - 0.5 * wave * wave * var);
+            r = mean_r;
+          } else {
+            float sum_re = 0.0f;
+            float sum_im = 0.0f;
+            for (int i = 0; i < count; ++i) {
+              const float turns = ri_k[i] * inv_range;
+              const float phase = kTwoPi * (turns - std::floor(turns));
+              sum_re += ai_k[i] * std::cos(phase);
+              sum_im += ai_k[i] * std::sin(phase);
+            }
+            amplitude = static_cast<double>(std::hypot(sum_re, sum_im) * inv_samples);
+            double phase = std::atan2(static_cast<double>(sum_im), static_cast<double>(sum_re));
+            if (phase < 0.0) phase += 2.0 * kPi;
+            r = phase / (2.0 * kPi) * range;
+            // The wrap count that brings the phase reading nearest the samples' mean: the
+            // reading as unwrapped (phase wrapping, when on, is applied below).
             r += std::round((mean_r - r) / range) * range;
           }
         }
