@@ -479,9 +479,7 @@ void Simulator::render_depth_frame(size_t sensor, int64_t frame, DepthFrame& out
   const LabelImage* labels = &render_out_.labels;
   if (model.kinect) {
     // Shadows: what the projector, one baseline to the camera's right, cannot light.
-    if (model.kinect->params().active_effects().shadows && model.kinect->params().shadows_by_warp) {
-      model.kinect->warp_to_projector(render_out_.depth, model.projector.depth);
-    } else if (model.kinect->params().active_effects().shadows) {
+    if (model.kinect->params().active_effects().shadows) {
       RenderCamera projector = camera;
       projector.intrinsics = model.kinect->projector_camera();
       projector.X_WC = camera.X_WC * model.kinect->projector_offset();

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
-#include <limits>
 #include <string>
 
 #include "sim/core/errors.h"
@@ -508,54 +507,6 @@ KinectV1::KinectV1(const KinectV1Params& params) : params_(params) {
   reach_ = static_cast<int>(std::floor(largest_lateral * normal4_.back())) + 1;
   pad_ = reach_ + 1;
   stride_ = width + 2 * pad_;
-}
-
-void KinectV1::warp_to_projector(const DepthImageF& camera_depth_m,
-                                 DepthImageF& projector_depth_m) const {
-  const int width = camera_.width;
-  const int height = camera_.height;
-  if (camera_depth_m.width() != width || camera_depth_m.height() != height) {
-    throw InputError("kinect_v1: the clean render must be " + std::to_string(width) + "x" +
-                     std::to_string(height) + ", got " + std::to_string(camera_depth_m.width()) +
-                     "x" + std::to_string(camera_depth_m.height()));
-  }
-  if (projector_depth_m.width() != width || projector_depth_m.height() != height) {
-    projector_depth_m.resize(width, height);
-  }
-  const float shift = fb_ * static_cast<float>(pixels_per_native_);  // px of column shift at 1 m
-  constexpr float kMaxGapPx = 2.0f;
-  constexpr float kNone = std::numeric_limits<float>::infinity();
-  const float last = static_cast<float>(width - 1);
-  for (int v = 0; v < height; ++v) {
-    const float* z = camera_depth_m.row(v);
-    float* p = projector_depth_m.row(v);
-    std::fill_n(p, width, kNone);
-    for (int u = 0; u < width; ++u) {
-      const float z0 = z[u];
-      if (!(z0 > 0.0f)) continue;
-      const float inv0 = 1.0f / z0;
-      const float x0 = static_cast<float>(u) - shift * inv0;
-      if (x0 >= -0.5f && x0 < last + 0.5f) {
-        const auto c = static_cast<size_t>(std::lround(x0));
-        p[c] = std::min(p[c], z0);
-      }
-      if (u + 1 == width || !(z[u + 1] > 0.0f)) continue;
-      const float inv1 = 1.0f / z[u + 1];
-      const float x1 = static_cast<float>(u + 1) - shift * inv1;
-      const float gap = x1 - x0;
-      if (!(gap > 0.0f && gap < kMaxGapPx)) continue;  // folded, or two surfaces
-      const int c_begin = std::max(static_cast<int>(std::ceil(x0)), 0);
-      const int c_end = std::min(static_cast<int>(std::floor(x1)), width - 1);
-      for (int c = c_begin; c <= c_end; ++c) {
-        const float t = (static_cast<float>(c) - x0) / gap;
-        const float zc = 1.0f / (inv0 + t * (inv1 - inv0));
-        p[c] = std::min(p[c], zc);
-      }
-    }
-    for (int c = 0; c < width; ++c) {
-      if (p[c] == kNone) p[c] = 0.0f;
-    }
-  }
 }
 
 Pose KinectV1::projector_offset() const {

@@ -151,10 +151,6 @@ struct KinectV1Params {
   bool lateral_everywhere = false;
   // Projector shadows.
   double shadow_tolerance = 0.01;  // relative depth margin of the lit test (engineering choice)
-  // Where the projector's view comes from: true, warped from the camera's own depth
-  // (warp_to_projector(): one render a frame; misses occluders the camera cannot see, which
-  // tests/sim/sensors/kinect_v1_test.cc measures); false, a second render from the projector.
-  bool shadows_by_warp = true;
   // The correlation window.
   int window_px = 9;                            // native px, odd (Konolige and Mihelich: 9x9)
   double window_jump_px = 1.0;                  // native px of disparity (uncalibrated choice)
@@ -228,14 +224,6 @@ class KinectV1 {
   // Stamp, device ticks and drop of frame i from its own stream (see kinect_timing.h), e.g.
   // RandomStream(seed, "sensors.<id>.timing", i); nominal and never dropped with timing off.
   KinectFrameTiming frame_timing(int64_t i, RandomStream& rng) const;
-
-  // The projector's depth image (projector_camera(), metres, 0 = nothing) warped from the camera's
-  // clean depth: each camera pixel moves along its row to column u - f b / z, the nearest surface
-  // wins each projector pixel, and the projector pixels between two row neighbours of one surface
-  // (less than two pixels apart there, not folded) are filled by interpolating in disparity,
-  // exact for a plane. Surfaces the camera does not see are missing, so their shadows are too.
-  // `projector_depth_m` is resized when its size differs; allocation-free after that.
-  void warp_to_projector(const DepthImageF& camera_depth_m, DepthImageF& projector_depth_m) const;
 
   // The noise model. `camera_depth_m` is the clean render from camera() (metres along the optical
   // axis, 0 = nothing hit); `projector_depth_m` the clean render from projector_camera() at the

@@ -439,66 +439,6 @@ TEST(KinectV1Test, ShadowBandOnTheMinusUSideOfTheGeometricWidth) {
   }
 }
 
-// The projector's view warped from the camera's depth gives the shadows of the second render: on
-// a box before a wall, and on two leg-like capsules over a floor seen from above and ahead (the
-// rollator camera's view) with the near capsule shadowing the far one. Only pixels the renders
-// sample differently along a silhouette may disagree.
-TEST(KinectV1Test, WarpedProjectorShadowsMatchTheRenderedOnes) {
-  KinectV1Params p = KinectV1Params{};
-  p.effects = KinectV1Noise::none();
-  p.effects.shadows = true;
-  const KinectV1 kinect(p);
-  Rig box_rig;
-  box_rig.add_wall(2.0);
-  // The front face at 1.03 m: not at 1 m, where the face's shift (f b / z = 43.5 px) puts its
-  // silhouette exactly between two projector pixels and the two methods break the tie apart.
-  box_rig.add(make_box(Eigen::Vector3d(0.4, 0.4, 0.2), label::kTarget),
-              make_pose(Eigen::Vector3d(0, 0, 1.13), Eigen::Matrix3d::Identity()));
-  box_rig.render(kinect);
-  Rig legs_rig;
-  // In the camera's optical frame, the camera 0.8 m up and pitched 50 deg down: world up is
-  // (0, -cos 50, -sin 50), the floor's axis point 1.044 m ahead; capsules stand on the floor,
-  // 0.12 m apart, the right one 0.25 m nearer (h = level forward along the floor).
-  const double pitch = deg_to_rad(50);
-  const Eigen::Vector3d h(0, -std::sin(pitch), std::cos(pitch));
-  const Eigen::Matrix3d R_up = rotation_from_rpy(deg_to_rad(140), 0, 0);  // +z to world up
-  const Eigen::Vector3d foot(0, 0, 0.8 / std::sin(pitch));
-  legs_rig.add(make_quad(6, 6, label::kFloor, 8), make_pose(foot, R_up));
-  legs_rig.add(make_tapered_capsule(0.45, 0.05, 0.04, label::kTarget),
-               make_pose(foot + Eigen::Vector3d(-0.06, 0, 0), R_up));
-  legs_rig.add(make_tapered_capsule(0.45, 0.05, 0.04, label::kTarget),
-               make_pose(foot + Eigen::Vector3d(0.06, 0, 0) - 0.25 * h, R_up));
-  legs_rig.render(kinect);
-  for (const Rig* rig : {&box_rig, &legs_rig}) {
-    DepthImageF warped;
-    kinect.warp_to_projector(rig->camera.depth, warped);
-    KinectV1State state;
-    DepthImageMm rendered_mm, warped_mm;
-    RandomStream rng = noise_stream(0);
-    kinect.process(rig->camera.depth, rig->projector.depth, rng, state, rendered_mm);
-    kinect.process(rig->camera.depth, warped, rng, state, warped_mm);
-    int seen = 0, shadowed = 0, warp_shadowed = 0, differ = 0;
-    for (int v = 0; v < 480; ++v) {
-      for (int u = 0; u < 640; ++u) {
-        const float z = rig->camera.depth.at(u, v);
-        if (!(z > 0.8f && z < 4.0f)) continue;
-        ++seen;
-        shadowed += rendered_mm.at(u, v) == 0 ? 1 : 0;
-        warp_shadowed += warped_mm.at(u, v) == 0 ? 1 : 0;
-        differ += (rendered_mm.at(u, v) == 0) != (warped_mm.at(u, v) == 0) ? 1 : 0;
-      }
-    }
-    std::printf(
-        "[ figures  ] %d px seen, %d shadowed by the render, %d by the warp, %d decided apart\n",
-        seen, shadowed, warp_shadowed, differ);
-
-    ASSERT_GT(shadowed, 2000);
-    // Measured: none apart (box), 1.9 % (capsules: single pixels along curved silhouettes).
-    EXPECT_LT(differ, shadowed * 3 / 100);
-    EXPECT_NEAR(warp_shadowed, shadowed, shadowed * 3 / 100);
-  }
-}
-
 TEST(KinectV1Test, WindowBandAtDepthEdges) {
   const KinectV1 kinect(without(KinectV1Params{}, {"holes"}));
   BoxScene scene(kinect);
