@@ -6,6 +6,9 @@ find_package(yaml-cpp 0.7 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)  # with libpng; the tests check written PNGs with it
+# libdeflate: the PNG writer's compressor (datasets/png_encoder.h says why not zlib).
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(tinyobjloader REQUIRED CONFIG)  # OBJ mesh targets (Debian ships "2rc10")
 
 # OSMesa: offscreen OpenGL through llvmpipe (Mesa 22.3 in Debian 12).

@@ -2,13 +2,16 @@
 
 #include <png.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <span>
 #include <string>
 
 #include "datasets/file_util.h"
+#include "datasets/png_encoder.h"
 #include "sim/core/errors.h"
 
 namespace gaitbench::datasets {
@@ -32,42 +35,30 @@ void on_png_warning(png_structp, png_const_charp) {}
 template <typename T>
 void write_impl(const std::filesystem::path& path, const sim::Image<T>& image, int bit_depth,
                 const PngWriteOptions& options) {
+  // One encoder per thread and level, reused: encoding allocates nothing once warm.
+  thread_local std::unique_ptr<PngEncoder> encoder;
+  if (!encoder || encoder->compression_level() != std::max(options.compression_level, 1)) {
+    encoder = std::make_unique<PngEncoder>(options.compression_level);
+  }
+  PngImageView view;
+  view.pixels = reinterpret_cast<const uint8_t*>(image.data());
+  view.row_stride_bytes = sizeof(T) * static_cast<size_t>(image.width());
+  view.width = image.width();
+  view.height = image.height();
+  view.bit_depth = bit_depth;
+  const std::span<const uint8_t> bytes = encoder->encode(view);
+
   const std::filesystem::path tmp = temporary_sibling(path);
   FilePtr file(std::fopen(tmp.c_str(), "wb"));
   if (!file) {
     throw sim::RuntimeFailure(path.string() + ": cannot write: " + std::strerror(errno));
   }
-  ErrorState state;
-  png_structp png =
-      png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, on_png_error, on_png_warning);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (png == nullptr || info == nullptr) {
-    png_destroy_write_struct(&png, &info);
-    throw sim::RuntimeFailure(path.string() + ": cannot start the PNG encoder");
-  }
-  // NOLINTNEXTLINE(cert-err52-cpp): libpng's error contract is setjmp/longjmp. No local object
-  // with a destructor is changed between setjmp and a longjmp (that would be undefined).
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size()) {
+    const int err = errno;
     file.reset();
     std::filesystem::remove(tmp);
-    throw sim::RuntimeFailure(path.string() + ": PNG write failed: " + state.message);
+    throw sim::RuntimeFailure(path.string() + ": cannot write: " + std::strerror(err));
   }
-  png_init_io(png, file.get());
-  png_set_compression_level(png, options.compression_level);
-  // The Sub filter alone: nearly all of the gain of adaptive filtering on smooth depth, faster.
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width()),
-               static_cast<png_uint_32>(image.height()), bit_depth, PNG_COLOR_TYPE_GRAY,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
-  png_write_info(png, info);
-  if (bit_depth == 16) png_set_swap(png);  // PNG is big-endian; our pixels are native (little)
-  for (int v = 0; v < image.height(); ++v) {
-    // libpng's API takes a non-const row; it does not write through it.
-    png_write_row(png, const_cast<png_bytep>(reinterpret_cast<const png_byte*>(image.row(v))));
-  }
-  png_write_end(png, info);
-  png_destroy_write_struct(&png, &info);
   close_and_rename(std::move(file), tmp, path);
 }
 

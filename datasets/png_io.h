@@ -1,5 +1,6 @@
 #pragma once
-// PNG files through libpng: 16-bit grey depth (millimetres) and 8-bit grey labels, bit exact.
+// PNG files: 16-bit grey depth (millimetres) and 8-bit grey labels, bit exact; written by
+// datasets/png_encoder.h (libdeflate), read through libpng.
 // Writes go to a temporary name beside the target and are renamed into place, so a reader (or a
 // crash) never sees half a file under the real name.
 
@@ -11,7 +12,7 @@
 namespace gaitbench::datasets {
 
 struct PngWriteOptions {
-  int compression_level = 1;  // zlib 0-9; 1 is fast with most of the gain on depth images
+  int compression_level = 1;  // libdeflate 1-12 (0 taken as 1); 1 is fast with most of the gain
 };
 
 // Throw sim::RuntimeFailure with the path and the reason (disk full, permission) on failure.
