@@ -1,8 +1,13 @@
 # Google Benchmark micro-benchmarks: bench/micro/foo_benchmark.cc -> foo_benchmark.
+# OWN_MAIN: the file has its own main() (to set up the process before benchmarking).
 function(gaitbench_add_benchmark name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "OWN_MAIN" "" "LIBS" ${ARGN})
   add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark_main)
+  if(ARG_OWN_MAIN)
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
+  else()
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark_main)
+  endif()
   gaitbench_set_warnings(${name})
 endfunction()
 
@@ -13,3 +18,5 @@ gaitbench_add_benchmark(tof_sr4000_benchmark LIBS gaitbench_sim)
 gaitbench_add_benchmark(ir_sharp_benchmark LIBS gaitbench_sim)
 gaitbench_add_benchmark(physics_world_benchmark LIBS gaitbench_sim)
 gaitbench_add_benchmark(kinect_v1_benchmark LIBS gaitbench_sim)
+gaitbench_add_benchmark(sensor_pipeline_benchmark OWN_MAIN LIBS gaitbench_sim)
+target_compile_definitions(sensor_pipeline_benchmark PRIVATE GAITBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
