@@ -116,7 +116,11 @@ GenerateSummary generate_dataset(sim::Scene scene, const GenerateOptions& option
   if (options.frames) {
     if (*options.frames <= 0) throw sim::InputError("--frames: must be > 0");
     double fastest = 0.0;
-    for (const sim::SensorSpec& s : scene.sensors) fastest = std::max(fastest, s.rate_hz);
+    // Frames of the fastest camera: the readings of IR rangers and odometers are not frames.
+    for (const sim::SensorSpec& s : scene.sensors) {
+      if (s.type != "ir_sharp" && s.type != "wheel_odometer")
+        fastest = std::max(fastest, s.rate_hz);
+    }
     if (fastest <= 0.0) fastest = scene.gt_rate_hz;
     // Just past the last frame's time, so exactly N frames fall in [0, duration).
     scene.duration_s = (static_cast<double>(*options.frames) - 0.5) / fastest;

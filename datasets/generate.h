@@ -15,7 +15,7 @@ namespace gaitbench::datasets {
 struct GenerateOptions {
   std::filesystem::path out;
   std::optional<double> duration_s;  // overrides the scene's duration
-  std::optional<int64_t> frames;     // frames of the fastest sensor; sets the duration
+  std::optional<int64_t> frames;     // frames of the fastest camera; sets the duration
   bool noise = true;                 // false: --no-noise
   bool progress = false;             // frames, rate and ETA on stderr
   int png_compression = 1;           // zlib level

@@ -12,6 +12,7 @@
 
 #include "sim/core/errors.h"
 #include "sim/core/part_labels.h"
+#include "sim/core/units.h"
 #include "sim/motion/gait_shape.h"
 #include "sim/scene/scene_loader.h"
 
@@ -27,6 +28,37 @@ std::array<int, 256> label_histogram(const LabelImage& labels) {
   std::array<int, 256> counts{};
   for (size_t i = 0; i < labels.size(); ++i) ++counts[labels.data()[i]];
   return counts;
+}
+
+// Seed 002's two Kinects: C1 sees the torso, the arms and the upper thighs (the paper's Fig. 2),
+// C2 the feet; the rollator's odometer counts its wheels.
+TEST(SimulatorTest, WalkerDualKinectSeesTheUpperBodyAndTheFeet) {
+  Simulator simulator(shipped("walker_dual_kinect.yaml"));
+  ASSERT_EQ(simulator.depth_sensors().size(), 2u);
+  ASSERT_EQ(simulator.scalar_sensors().size(), 1u);
+  DepthFrame frame;
+  for (int64_t i = 0; i < 300; i += 50) {
+    simulator.render_depth_frame(0, i, frame);
+    auto counts = label_histogram(frame.labels);
+    const auto px = [&](Segment s) { return counts[segment_label(s)]; };
+    // Measured: torso 36000-38000 px, upper arms 4800-5400, forearms 12000-13100, thighs
+    // 10000-17500 each; no head.
+    EXPECT_GT(px(Segment::kTorso), 25000) << "frame " << i;
+    for (const Segment s : {Segment::kUpperArmL, Segment::kUpperArmR}) EXPECT_GT(px(s), 2500);
+    for (const Segment s : {Segment::kForearmL, Segment::kForearmR}) EXPECT_GT(px(s), 6000);
+    for (const Segment s : {Segment::kThighL, Segment::kThighR}) EXPECT_GT(px(s), 5000);
+    EXPECT_EQ(px(Segment::kHead), 0);
+    simulator.render_depth_frame(1, i, frame);
+    counts = label_histogram(frame.labels);
+    // Measured: each foot 3000-5400 px.
+    for (const Segment s : {Segment::kFootL, Segment::kFootR}) EXPECT_GT(px(s), 1500);
+    EXPECT_EQ(px(Segment::kTorso), 0);
+  }
+  ScalarReading last;
+  simulator.read_scalar(0, simulator.scalar_sensors()[0].reading_count - 1, last);
+  // 6 m in 10 s on 0.1 m wheels at 1024 counts per turn: about 9800 counts a wheel.
+  EXPECT_NEAR(last.ticks_left, 6.0 / (2 * kPi * 0.1) * 1024, 600);
+  EXPECT_NEAR(last.ticks_right, last.ticks_left, 200);
 }
 
 TEST(SimulatorTest, RollatorKinectSeesShanksAndFeet) {
@@ -108,8 +140,8 @@ TEST(SimulatorTest, TreadmillWalkStaysOnTheBelt) {
   const Scene scene =
       load_scene(std::string(GAITBENCH_SOURCE_DIR) + "/scenes/rollator_kinect_feet.yaml",
                  {"motion.type=treadmill_walk", "motion.speed_mps=0.97", "rollator.present=false",
-                  "sensors.kinect_feet.mount=world", "sensors.kinect_feet.xyz_m=[-1.8, 0.0, 1.0]",
-                  "sensors.kinect_feet.rpy_deg=[0, 10, 0]"});
+                  "sensors={kinect_feet: {type: kinect_v1, mount: world, xyz_m: [-1.8, 0.0, 1.0], "
+                  "rpy_deg: [0, 10, 0]}}"});
   Simulator simulator(scene);
   MotionState state;
   double first = 0, last = 0;
