@@ -18,6 +18,8 @@ inline constexpr const char* kIntrinsicsFile = "intrinsics.json";
 inline constexpr const char* kExtrinsicsFile = "extrinsics.json";
 inline constexpr const char* kFramesFile = "frames.csv";
 inline constexpr const char* kReadingsFile = "readings.csv";
+inline constexpr const char* kKeypointsFile = "keypoints.csv";          // rgb_camera detections
+inline constexpr const char* kKeypointsTruthFile = "keypoints_gt.csv";  // rgb_camera exact ones
 
 // "000042.png": frame files are numbered with six digits (more when a sequence needs them).
 std::string frame_file_name(int64_t frame);

@@ -53,6 +53,34 @@ std::vector<std::vector<std::string>> check_csv(const fs::path& path, const std:
   return rows;
 }
 
+// An RGB camera: keypoints.csv and keypoints_gt.csv have a row per frame of frames.csv, and the
+// previews frames.csv names (its file column is empty for frames without one) are there.
+void check_rgb_sensor(const fs::path& sensor, const std::string& prefix,
+                      const std::vector<std::vector<std::string>>& rows,
+                      const InspectOptions& options, std::vector<std::string>& problems) {
+  for (const char* file : {kKeypointsFile, kKeypointsTruthFile}) {
+    const auto keypoints = check_csv(sensor / file, prefix + file, problems);
+    if (keypoints.size() != rows.size()) {
+      problems.push_back(prefix + file + ": " + std::to_string(keypoints.size()) +
+                         " rows, frames.csv has " + std::to_string(rows.size()));
+    }
+  }
+  std::error_code ec;
+  sim::ColourImage preview;
+  for (const auto& row : rows) {
+    if (row[2].empty()) continue;
+    if (!fs::exists(sensor / row[2], ec)) {
+      problems.push_back(prefix + row[2] + ": missing");
+    } else if (options.decode_images) {
+      try {
+        read_png(sensor / row[2], preview);
+      } catch (const sim::InputError&) {
+        problems.push_back(prefix + row[2] + ": damaged PNG");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 DatasetInfo inspect_dataset(const fs::path& dir, const InspectOptions& options) {
@@ -116,7 +144,9 @@ DatasetInfo inspect_dataset(const fs::path& dir, const InspectOptions& options) 
     const auto rows = check_csv(sensor / (frames ? kFramesFile : kReadingsFile),
                                 prefix + (frames ? kFramesFile : kReadingsFile), info.problems);
     summary.frames = static_cast<int64_t>(rows.size());
-    if (frames) {
+    if (frames && summary.type == "rgb_camera") {
+      check_rgb_sensor(sensor, prefix, rows, options, info.problems);
+    } else if (frames) {
       for (const auto& row : rows) {
         const fs::path file = row[2];
         const fs::path label_file = fs::path("labels") / file.filename();
@@ -159,7 +189,9 @@ std::string DatasetInfo::report() const {
   }
   for (const SensorSummary& sensor : sensors) {
     s << "  sensors/" << sensor.id << ": " << sensor.type << ", " << sensor.frames
-      << (sensor.type == "ir_sharp" || sensor.type == "wheel_odometer" ? " readings" : " frames")
+      << (sensor.type == "ir_sharp" || sensor.type == "wheel_odometer" ? " readings"
+          : sensor.type == "rgb_camera"                                ? " keypoint frames"
+                                                                       : " frames")
       << "\n";
   }
   for (const std::string& p : problems) s << "  problem: " << p << "\n";

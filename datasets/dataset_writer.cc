@@ -91,6 +91,10 @@ DatasetWriter::DatasetWriter(fs::path dir, const sim::Simulator& simulator,
     out.frames = std::make_unique<CsvFile>(out.dir / kFramesFile, frames_header());
     sensors_.push_back(std::move(out));
   }
+  for (const sim::RgbSensorInfo& info : simulator_.rgb_sensors()) {
+    rgb_.push_back(
+        std::make_unique<RgbSensorWriter>(dir_ / "sensors" / info.id, info, options_.png));
+  }
   for (const sim::ScalarSensorInfo& info : simulator_.scalar_sensors()) {
     SensorOut out;
     out.id = info.id;
@@ -268,6 +272,10 @@ void DatasetWriter::finish() {
       out.frames->close();
       frames[out.id] = out.frame_count;
     }
+  }
+  for (const auto& rgb : rgb_) {
+    rgb->close();
+    frames[rgb->id()] = rgb->frame_count();
   }
   ordered_json labels = ordered_json::object();
   for (const auto& [id, name] : sim::label_map()) labels[std::to_string(id)] = name;

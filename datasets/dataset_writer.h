@@ -10,6 +10,7 @@
 
 #include "datasets/csv_file.h"
 #include "datasets/png_io.h"
+#include "datasets/rgb_writer.h"
 #include "sim/motion/gait_events.h"
 #include "sim/motion/motion_model.h"
 #include "sim/scene/simulator.h"
@@ -38,6 +39,12 @@ class DatasetWriter {
   // rest (FramePipeline); each kind must keep to one thread.
   void write_depth_frame(size_t sensor, const sim::DepthFrame& frame);
   void write_scalar_reading(size_t sensor, const sim::ScalarReading& reading);
+  // RGB cameras' keypoints, previews and ground truth (datasets/rgb_writer.h); caller's thread.
+  void write_rgb_frame(size_t sensor, const sim::RgbFrame& frame) { rgb_.at(sensor)->write(frame); }
+  bool rgb_wants_preview(size_t sensor, int64_t index) const {
+    return rgb_.at(sensor)->wants_preview(index);
+  }
+  int64_t rgb_frames_written(size_t sensor) const { return rgb_.at(sensor)->frame_count(); }
   // Closes every file and writes the manifest. Throws sim::RuntimeFailure on any write error.
   void finish();
 
@@ -65,6 +72,7 @@ class DatasetWriter {
   std::unique_ptr<CsvFile> angles_;
   std::vector<SensorOut> sensors_;
   std::vector<SensorOut> scalars_;  // readings.csv in place of frames.csv
+  std::vector<std::unique_ptr<RgbSensorWriter>> rgb_;
   int64_t gt_count_ = 0;
   sim::Image<uint16_t> amplitude_;  // scratch for the 16-bit amplitude image
 };

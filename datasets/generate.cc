@@ -62,6 +62,7 @@ class Progress {
 double GenerateSummary::frames_per_second() const {
   int64_t total = 0;
   for (const auto& [id, n] : frames) total += n;
+  for (const auto& [id, n] : keypoint_frames) total += n;
   return wall_s > 0 ? static_cast<double>(total) / wall_s : 0.0;
 }
 
@@ -69,15 +70,17 @@ std::string GenerateSummary::brief() const {
   std::ostringstream s;
   int64_t total = 0;
   for (const auto& [id, n] : frames) total += n;
+  for (const auto& [id, n] : keypoint_frames) total += n;
   int64_t total_readings = 0;
   for (const auto& [id, n] : readings) total_readings += n;
   char line[320];
   std::snprintf(line, sizeof(line),
                 "%s: %lld frames from %zu camera(s) and %lld readings from %zu scalar sensor(s), "
                 "%.2f s simulated in %.2f s (%.1fx real time), %s in %s",
-                scene.c_str(), static_cast<long long>(total), frames.size(),
-                static_cast<long long>(total_readings), readings.size(), duration_s, wall_s,
-                real_time_factor(), human_bytes(bytes).c_str(), out.string().c_str());
+                scene.c_str(), static_cast<long long>(total),
+                frames.size() + keypoint_frames.size(), static_cast<long long>(total_readings),
+                readings.size(), duration_s, wall_s, real_time_factor(), human_bytes(bytes).c_str(),
+                out.string().c_str());
   return line;
 }
 
@@ -103,6 +106,11 @@ std::string GenerateSummary::full() const {
   }
   for (const auto& [id, n] : readings) {
     s << "  " << (out / "sensors" / id / "readings.csv").string() << "   " << n << " readings\n";
+  }
+  for (const auto& [id, n] : keypoint_frames) {
+    s << "  " << (out / "sensors" / id).string() << "/   " << n
+      << " frames: keypoints.csv (BODY_25 u, v, confidence), keypoints_gt.csv (exact, "
+         "visibility), frames.csv, preview/ and openpose/ when asked for\n";
   }
   return s.str();
 }
@@ -179,6 +187,14 @@ GenerateSummary generate_dataset(sim::Scene scene, const GenerateOptions& option
       events.push_back({simulator.scalar_time(s, i), kScalarBase + static_cast<int>(s), i});
     }
   }
+  const auto& rgbs = simulator.rgb_sensors();
+  constexpr int kRgbBase = 1 << 21;  // stream ids of RGB cameras: kRgbBase + index
+  for (size_t s = 0; s < rgbs.size(); ++s) {
+    for (int64_t i = 0; i < rgbs[s].frame_count; ++i) {
+      events.push_back({simulator.rgb_frame_time(s, i), kRgbBase + static_cast<int>(s), i});
+      ++total_frames;
+    }
+  }
   std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) {
     return a.t != b.t ? a.t < b.t : a.stream < b.stream;
   });
@@ -186,12 +202,22 @@ GenerateSummary generate_dataset(sim::Scene scene, const GenerateOptions& option
   Progress progress(options.progress, total_frames);
   sim::MotionState state;
   sim::ScalarReading reading;
+  sim::RgbFrame rgb_frame;
   FramePipeline pipeline(writer, options.threads);
   int64_t frames_done = 0;
   for (const Event& e : events) {
     if (e.stream < 0) {
       simulator.motion_at(e.t, state);
       writer.write_ground_truth(e.t, state);
+      continue;
+    }
+    if (e.stream >= kRgbBase) {
+      const auto s = static_cast<size_t>(e.stream - kRgbBase);
+      simulator.render_rgb_frame(s, e.index, rgb_frame, writer.rgb_wants_preview(s, e.index));
+      writer.write_rgb_frame(s, rgb_frame);
+      progress.update(
+          ++frames_done,
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       continue;
     }
     if (e.stream >= kScalarBase) {
@@ -222,6 +248,9 @@ GenerateSummary generate_dataset(sim::Scene scene, const GenerateOptions& option
     summary.frames.emplace_back(sensors[s].id, writer.frames_written(s));
   }
   for (const auto& s : scalars) summary.readings.emplace_back(s.id, s.reading_count);
+  for (size_t s = 0; s < rgbs.size(); ++s) {
+    summary.keypoint_frames.emplace_back(rgbs[s].id, writer.rgb_frames_written(s));
+  }
   summary.bytes = directory_bytes(options.out);
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;

@@ -28,8 +28,9 @@ struct GenerateSummary {
   uint64_t seed = 0;
   double duration_s = 0.0;
   int64_t ground_truth_samples = 0;
-  std::vector<std::pair<std::string, int64_t>> frames;    // per depth sensor
-  std::vector<std::pair<std::string, int64_t>> readings;  // per scalar sensor
+  std::vector<std::pair<std::string, int64_t>> frames;           // per depth sensor
+  std::vector<std::pair<std::string, int64_t>> readings;         // per scalar sensor
+  std::vector<std::pair<std::string, int64_t>> keypoint_frames;  // per RGB camera
   uintmax_t bytes = 0;
   double wall_s = 0.0;
 

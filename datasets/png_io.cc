@@ -7,6 +7,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <type_traits>
 
 #include "datasets/file_util.h"
 #include "sim/core/errors.h"
@@ -28,6 +29,10 @@ void on_png_error(png_structp png, png_const_charp message) {
   png_longjmp(png, 1);
 }
 void on_png_warning(png_structp, png_const_charp) {}
+
+// Grey for depth and labels, RGB for colour previews.
+template <typename T>
+constexpr int kColourType = std::is_same_v<T, sim::Rgb8> ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_GRAY;
 
 template <typename T>
 void write_impl(const std::filesystem::path& path, const sim::Image<T>& image, int bit_depth,
@@ -58,7 +63,7 @@ void write_impl(const std::filesystem::path& path, const sim::Image<T>& image, i
   // The Sub filter alone: nearly all of the gain of adaptive filtering on smooth depth, faster.
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width()),
-               static_cast<png_uint_32>(image.height()), bit_depth, PNG_COLOR_TYPE_GRAY,
+               static_cast<png_uint_32>(image.height()), bit_depth, kColourType<T>,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
   png_write_info(png, info);
   if (bit_depth == 16) png_set_swap(png);  // PNG is big-endian; our pixels are native (little)
@@ -99,10 +104,11 @@ void read_impl(const std::filesystem::path& path, sim::Image<T>& image, int bit_
   const auto height = png_get_image_height(png, info);
   const int depth = png_get_bit_depth(png, info);
   const int colour = png_get_color_type(png, info);
-  if (depth != bit_depth || colour != PNG_COLOR_TYPE_GRAY) {
+  if (depth != bit_depth || colour != kColourType<T>) {
     png_destroy_read_struct(&png, &info, nullptr);
     throw sim::InputError(path.string() + ": expected a " + std::to_string(bit_depth) +
-                          "-bit grey PNG, got " + std::to_string(depth) + "-bit colour type " +
+                          (kColourType<T> == PNG_COLOR_TYPE_RGB ? "-bit RGB" : "-bit grey") +
+                          " PNG, got " + std::to_string(depth) + "-bit colour type " +
                           std::to_string(colour));
   }
   if (png_get_interlace_type(png, info) != PNG_INTERLACE_NONE) {
@@ -134,6 +140,18 @@ void read_png(const std::filesystem::path& path, sim::Image<uint16_t>& image) {
   read_impl(path, image, 16);
 }
 void read_png(const std::filesystem::path& path, sim::Image<uint8_t>& image) {
+  read_impl(path, image, 8);
+}
+
+}  // namespace gaitbench::datasets
+
+namespace gaitbench::datasets {
+
+void write_png(const std::filesystem::path& path, const sim::ColourImage& image,
+               const PngWriteOptions& options) {
+  write_impl(path, image, 8, options);
+}
+void read_png(const std::filesystem::path& path, sim::ColourImage& image) {
   read_impl(path, image, 8);
 }
 

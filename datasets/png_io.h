@@ -1,5 +1,6 @@
 #pragma once
-// PNG files through libpng: 16-bit grey depth (millimetres) and 8-bit grey labels, bit exact.
+// PNG files through libpng: 16-bit grey depth (millimetres), 8-bit grey labels and 8-bit RGB
+// colour previews, bit exact.
 // Writes go to a temporary name beside the target and are renamed into place, so a reader (or a
 // crash) never sees half a file under the real name.
 
@@ -19,10 +20,13 @@ void write_png(const std::filesystem::path& path, const sim::Image<uint16_t>& im
                const PngWriteOptions& options = {});
 void write_png(const std::filesystem::path& path, const sim::Image<uint8_t>& image,
                const PngWriteOptions& options = {});
+void write_png(const std::filesystem::path& path, const sim::ColourImage& image,
+               const PngWriteOptions& options = {});
 
 // Throw sim::InputError naming the path when the file is missing, truncated or not the expected
 // kind (bit depth, colour type) of PNG.
 void read_png(const std::filesystem::path& path, sim::Image<uint16_t>& image);
 void read_png(const std::filesystem::path& path, sim::Image<uint8_t>& image);
+void read_png(const std::filesystem::path& path, sim::ColourImage& image);
 
 }  // namespace gaitbench::datasets

@@ -52,4 +52,14 @@ using DepthImageF = Image<float>;      // metres along the optical axis; 0 = not
 using DepthImageMm = Image<uint16_t>;  // millimetres; 0 = no reading
 using LabelImage = Image<uint8_t>;     // part label ids; 0 = background
 
+// One 8-bit sRGB pixel, packed (an image row is r g b r g b ..., as PNG and PPM store it).
+struct Rgb8 {
+  uint8_t r = 0;
+  uint8_t g = 0;
+  uint8_t b = 0;
+  friend bool operator==(const Rgb8&, const Rgb8&) = default;
+};
+static_assert(sizeof(Rgb8) == 3, "Rgb8 rows must be packed for PNG rows");
+using ColourImage = Image<Rgb8>;  // colour previews (rgb_camera)
+
 }  // namespace gaitbench::sim

@@ -1,1 +1,1 @@
-target_sources(gaitbench_sim PRIVATE scene.cc scene_loader.cc scene_writer.cc simulator.cc)
+target_sources(gaitbench_sim PRIVATE scene.cc scene_loader.cc scene_writer.cc simulator.cc simulator_rgb.cc)

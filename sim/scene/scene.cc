@@ -190,6 +190,21 @@ void validate_sensor(const SensorSpec& s, const std::string& p) {
   if (s.cx_px) finite(p + ".cx_px", *s.cx_px);
   if (s.cy_px) finite(p + ".cy_px", *s.cy_px);
   if (s.mode) one_of(p + ".mode", *s.mode, {"default", "near"});
+  // rgb_camera keys.
+  const bool rgb = s.type == "rgb_camera";
+  if (s.distortion) {
+    if (!rgb) fail(p + ".distortion", "only an rgb_camera renders lens distortion");
+    for (std::size_t i = 0; i < 5; ++i) {
+      in_range(p + ".distortion." + std::to_string(i), (*s.distortion)[i], -2, false, 2, false);
+    }
+  }
+  if (s.preview_every != 0) {
+    if (!rgb) fail(p + ".preview_every", "only an rgb_camera writes colour previews");
+    if (s.preview_every < 0) {
+      fail(p + ".preview_every", "must be >= 0 (0 = none), got " + std::to_string(s.preview_every));
+    }
+  }
+  if (s.openpose_json && !rgb) fail(p + ".openpose_json", "only an rgb_camera detects keypoints");
   if (s.range_m) {
     const auto& r = *s.range_m;
     finite(p + ".range_m", r);

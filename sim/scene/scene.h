@@ -66,6 +66,10 @@ struct SensorSpec {
   // calibrated X_MB = true X_MB * error, the error in the sensor body frame.
   std::array<double, 3> calibration_error_xyz_m{0, 0, 0};
   std::array<double, 3> calibration_error_rpy_deg{0, 0, 0};
+  // rgb_camera only (other types reject them when set):
+  std::optional<std::array<double, 5>> distortion;  // Brown k1, k2, p1, p2, k3; none when absent
+  int preview_every = 0;       // write a colour preview PNG every N frames; 0 = none
+  bool openpose_json = false;  // also write OpenPose's JSON per frame (openpose/)
 
   bool operator==(const SensorSpec&) const = default;  // field by field (tests, round trips)
 };

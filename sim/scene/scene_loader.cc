@@ -633,6 +633,19 @@ class Loader {
                [&](const Node& n, const std::string& q) {
                  s.calibration_error_rpy_deg = numbers<3>(n, q);
                }},
+              // rgb_camera: lens distortion, colour previews, OpenPose JSON.
+              {"distortion",
+               [&](const Node& n, const std::string& q) {
+                 if (n.kind == Node::Kind::Null) {
+                   s.distortion.reset();
+                 } else {
+                   s.distortion = numbers<5>(n, q);
+                 }
+               }},
+              {"preview_every",
+               [&](const Node& n, const std::string& q) { s.preview_every = integer(n, q); }},
+              {"openpose_json",
+               [&](const Node& n, const std::string& q) { s.openpose_json = boolean(n, q); }},
           });
       if (!has_resolution) s.resolution = default_resolution(s.type);
       if (!has_rate) s.rate_hz = default_rate_hz(s.type);

@@ -44,6 +44,11 @@ class SceneError : public InputError {
 // optional field). They are applied to the YAML tree before decoding, so the same unknown-key,
 // type and range checks apply. Missing keys take the defaults of scene.h, except a sensor's
 // resolution and rate_hz, which default by sensor type (default_resolution, default_rate_hz).
+// rgb_camera sensors take three keys more (scene.h SensorSpec): distortion: [k1, k2, p1, p2, k3]
+// (OpenCV's Brown-Conrady order; absent = none), preview_every: N (a colour preview PNG every N
+// frames, 0 = none, the default) and openpose_json: true|false (OpenPose's JSON per frame, off by
+// default); other types reject them. scene_to_yaml writes the two rgb keys for every rgb_camera
+// and distortion when set, so `gaitbench scene` round-trips them.
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // The same for YAML text; display_name stands for the file in messages and becomes

@@ -188,6 +188,11 @@ std::string scene_to_yaml(const Scene& scene) {
       if (c.range_m) w.line(4, "range_m", flow(*c.range_m));
       w.line(4, "calibration_error_xyz_m", flow(c.calibration_error_xyz_m));
       w.line(4, "calibration_error_rpy_deg", flow(c.calibration_error_rpy_deg));
+      if (c.distortion) w.line(4, "distortion", flow(*c.distortion));
+      if (c.type == "rgb_camera") {
+        w.line(4, "preview_every", std::to_string(c.preview_every));
+        w.line(4, "openpose_json", boolean(c.openpose_json));
+      }
     }
   }
 

@@ -205,6 +205,10 @@ Simulator::Simulator(Scene scene, const SimulatorOptions& options)
       build_scalar_sensor(spec);
       continue;
     }
+    if (spec.type == "rgb_camera") {
+      build_rgb_sensor(spec);
+      continue;
+    }
     auto model = std::make_unique<DepthModel>();
     DepthSensorInfo info;
     try {
@@ -270,7 +274,12 @@ void Simulator::build_targets() {
                                       [&](const DepthSensorInfo& s) { return s.id == t.frame; });
       const auto scalar = std::find_if(scalar_sensors_.begin(), scalar_sensors_.end(),
                                        [&](const ScalarSensorInfo& s) { return s.id == t.frame; });
-      if (depth != depth_sensors_.end()) {
+      const auto rgb = std::find_if(rgb_sensors_.begin(), rgb_sensors_.end(),
+                                    [&](const RgbSensorInfo& s) { return s.id == t.frame; });
+      if (rgb != rgb_sensors_.end()) {
+        X_AF = rgb->X_MB;
+        object.attachment = rgb->on_rollator ? Attachment::kRollator : Attachment::kWorld;
+      } else if (depth != depth_sensors_.end()) {
         X_AF = depth->X_MB;
         object.attachment = depth->on_rollator ? Attachment::kRollator : Attachment::kWorld;
       } else if (scalar != scalar_sensors_.end()) {

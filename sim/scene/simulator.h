@@ -18,6 +18,7 @@
 #include "sim/motion/motion_model.h"
 #include "sim/render/renderer.h"
 #include "sim/scene/scene.h"
+#include "sim/sensors/keypoint_detector.h"
 #include "sim/world/physics_world.h"
 #include "sim/world/world.h"
 
@@ -80,6 +81,35 @@ struct DepthFrame {
   std::array<bool, kJointCount> visible{};        // the joint's surface is seen in this frame
 };
 
+// An RGB camera and its BODY_25 keypoint detector (sim/sensors/rgb_camera.h, keypoint_detector.h).
+struct RgbSensorInfo {
+  std::string id;
+  std::string type;             // rgb_camera
+  PinholeCamera camera;         // the sensor's own pixels, with its lens distortion
+  PinholeCamera render_camera;  // the undistorted canvas rendered for it
+  double rate_hz = 60.0;
+  bool noise = true;
+  bool on_rollator = true;
+  Pose X_MB = Pose::Identity();
+  Pose X_MC = Pose::Identity();
+  Pose X_MC_calibrated = Pose::Identity();
+  int64_t frame_count = 0;
+  int preview_every = 0;       // a colour preview every N frames (0 = none)
+  bool openpose_json = false;  // also OpenPose's JSON per frame
+};
+
+// One frame of an RGB camera: the detector's keypoints, the exact ones, and ground truth.
+struct RgbFrame {
+  int64_t index = 0;
+  Stamp stamp;
+  KeypointFrame keypoints;  // what the detector reports
+  KeypointTruth truth;      // exact projections, in view, occluded
+  ColourImage preview;      // filled only when asked for; else left as it was
+  bool has_preview = false;
+  std::array<Eigen::Vector3d, kJointCount> p_RJ;  // joints in the rollator frame
+  std::array<bool, kJointCount> visible{};        // the joint's surface is seen in this frame
+};
+
 class Simulator {
  public:
   // Throws InputError for what the scene asks but this version cannot simulate, RuntimeFailure
@@ -115,6 +145,12 @@ class Simulator {
   // Renders frame `frame` of depth sensor `sensor` into `out` (buffers reused across calls).
   void render_depth_frame(size_t sensor, int64_t frame, DepthFrame& out);
 
+  // RGB cameras (simulator_rgb.cc): nominal frame times; frame `frame` rendered, its keypoints
+  // detected with RandomStream(seed, "keypoints:<id>", frame), and with `preview` the colour image.
+  const std::vector<RgbSensorInfo>& rgb_sensors() const { return rgb_sensors_; }
+  Stamp rgb_frame_time(size_t sensor, int64_t frame) const;
+  void render_rgb_frame(size_t sensor, int64_t frame, RgbFrame& out, bool preview = false);
+
  private:
   void build_targets();
   void compute_visibility(const DepthSensorInfo& info, const Pose& X_WC, const MotionState& state,
@@ -129,6 +165,14 @@ class Simulator {
   std::vector<DepthSensorInfo> depth_sensors_;
   void check_subject_clears_rollator();
   void build_scalar_sensor(const SensorSpec& spec);
+
+  void build_rgb_sensor(const SensorSpec& spec);
+  struct RgbModel;  // simulator_rgb.cc
+  struct RgbModelDeleter {
+    void operator()(RgbModel* model) const;
+  };
+  std::vector<RgbSensorInfo> rgb_sensors_;
+  std::vector<std::unique_ptr<RgbModel, RgbModelDeleter>> rgb_models_;  // parallel to rgb_sensors_
 
   struct DepthModel;  // a depth sensor's model and run state (simulator.cc)
   struct ScalarModel;

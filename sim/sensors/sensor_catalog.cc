@@ -18,8 +18,11 @@ constexpr std::array<SensorTypeInfo, 5> kSensorTypes = {{
      "Sharp GP2Y0A02YK0F infrared ranger: 20-150 cm, voltage curve with fold-back, 10-bit ADC, "
      "38 ms period; a cone of rays into the Bullet world",
      true},
-    {"rgb_camera", "RGB webcam with an OpenPose-like BODY_25 keypoint detector: 1280x720 at 60 Hz",
-     false},
+    {"rgb_camera",
+     "RGB webcam with an OpenPose-like BODY_25 keypoint detector: 1280x720 at 60 Hz, lens "
+     "distortion; keypoints (u, v, confidence) with occlusion drops, misses and left/right swaps, "
+     "flat-shaded colour previews",
+     true},
     {"wheel_odometer",
      "Rear-wheel encoders of the rollator: ticks left and right from the wheels' rotation, "
      "1024 counts per revolution",

@@ -1,0 +1,169 @@
+#include "datasets/rgb_writer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "datasets/dataset_format.h"
+#include "datasets/file_util.h"
+#include "sim/body/body25_landmarks.h"
+
+namespace gaitbench::datasets {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+constexpr int kPixelDecimals = 3;
+constexpr int kConfidenceDecimals = 4;
+constexpr int kPositionDecimals = 6;  // micrometres, as the depth sensors' frames.csv
+
+ordered_json pose_json(const sim::Pose& X) {
+  const Eigen::Quaterniond q(X.linear());
+  const Eigen::Vector3d& t = X.translation();
+  return {{"xyz_m", {t.x(), t.y(), t.z()}}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+std::vector<std::string> keypoint_header(const char* last) {
+  std::vector<std::string> header{"frame", "t_s"};
+  for (int k = 0; k < sim::kBody25Count; ++k) {
+    const std::string name(sim::body25_name(k));
+    for (const char* suffix : {"_u", "_v", last}) header.push_back(name + suffix);
+  }
+  return header;
+}
+
+std::vector<std::string> frames_header() {
+  std::vector<std::string> header{"frame", "t_s", "file"};
+  for (int j = 0; j < sim::kJointCount; ++j) {
+    const std::string name(sim::joint_name(static_cast<sim::Joint>(j)));
+    for (const char* axis : {"_x", "_y", "_z"}) header.push_back(name + axis);
+  }
+  for (int j = 0; j < sim::kJointCount; ++j) {
+    header.push_back(std::string(sim::joint_name(static_cast<sim::Joint>(j))) + "_vis");
+  }
+  return header;
+}
+
+std::string json_file_name(int64_t frame) {
+  char name[48];
+  std::snprintf(name, sizeof(name), "%06lld_keypoints.json", static_cast<long long>(frame));
+  return name;
+}
+
+double round_to(double x, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  return std::round(x * scale) / scale;
+}
+
+}  // namespace
+
+RgbSensorWriter::RgbSensorWriter(const fs::path& sensor_dir, const sim::RgbSensorInfo& info,
+                                 const PngWriteOptions& png)
+    : dir_(sensor_dir), info_(info), png_(png) {
+  make_directories(dir_);
+  if (info_.preview_every > 0) make_directories(dir_ / "preview");
+  if (info_.openpose_json) make_directories(dir_ / "openpose");
+  const sim::PinholeCamera& c = info_.camera;
+  ordered_json intrinsics = {{"type", info_.type},
+                             {"width", c.width},
+                             {"height", c.height},
+                             {"fx", c.fx},
+                             {"fy", c.fy},
+                             {"cx", c.cx},
+                             {"cy", c.cy},
+                             {"rate_hz", info_.rate_hz},
+                             {"distortion",
+                              {{"k1", c.distortion.k1},
+                               {"k2", c.distortion.k2},
+                               {"p1", c.distortion.p1},
+                               {"p2", c.distortion.p2},
+                               {"k3", c.distortion.k3}}},
+                             {"noise", info_.noise},
+                             {"keypoints", "BODY_25"},
+                             {"preview_every", info_.preview_every},
+                             {"openpose_json", info_.openpose_json},
+                             {"pixel_convention", "(0,0) is the centre of the top-left pixel"}};
+  write_file_atomic(dir_ / kIntrinsicsFile, intrinsics.dump(2) + "\n");
+  ordered_json extrinsics = {
+      {"mount", info_.on_rollator ? "rollator" : "world"},
+      {"frame", info_.on_rollator ? "X_RS: sensor optical frame in the rollator frame"
+                                  : "X_WS: sensor optical frame in the world frame"},
+      {"true", pose_json(info_.X_MC)},
+      {"calibrated", pose_json(info_.X_MC_calibrated)},
+      {"body_frame_true", pose_json(info_.X_MB)}};
+  write_file_atomic(dir_ / kExtrinsicsFile, extrinsics.dump(2) + "\n");
+  keypoints_ = std::make_unique<CsvFile>(dir_ / kKeypointsFile, keypoint_header("_c"));
+  truth_ = std::make_unique<CsvFile>(dir_ / kKeypointsTruthFile, keypoint_header("_vis"));
+  frames_ = std::make_unique<CsvFile>(dir_ / kFramesFile, frames_header());
+}
+
+RgbSensorWriter::~RgbSensorWriter() = default;
+
+void RgbSensorWriter::write(const sim::RgbFrame& frame) {
+  const std::string t = frame.stamp.str();
+  CsvFile& kp = *keypoints_;
+  kp.integer(frame.index).text(t);
+  for (const sim::Keypoint2d& k : frame.keypoints.keypoints) {
+    kp.number(k.u, kPixelDecimals).number(k.v, kPixelDecimals).number(k.c, kConfidenceDecimals);
+  }
+  kp.end_row();
+
+  CsvFile& gt = *truth_;
+  gt.integer(frame.index).text(t);
+  for (size_t k = 0; k < frame.truth.uv.size(); ++k) {
+    const int vis = !frame.truth.in_view[k] ? 0 : frame.truth.occluded[k] ? 1 : 2;
+    gt.number(frame.truth.uv[k].x(), kPixelDecimals)
+        .number(frame.truth.uv[k].y(), kPixelDecimals)
+        .integer(vis);
+  }
+  gt.end_row();
+
+  std::string file;
+  if (frame.has_preview) {
+    file = "preview/" + frame_file_name(frame.index);
+    write_png(dir_ / file, frame.preview, png_);
+  }
+  CsvFile& csv = *frames_;
+  csv.integer(frame.index).text(t).text(file);
+  for (const Eigen::Vector3d& p : frame.p_RJ) {
+    for (int a = 0; a < 3; ++a) csv.number(p[a], kPositionDecimals);
+  }
+  for (const bool v : frame.visible) csv.integer(v ? 1 : 0);
+  csv.end_row();
+
+  if (info_.openpose_json) write_openpose_json(frame);
+  ++frame_count_;
+}
+
+void RgbSensorWriter::write_openpose_json(const sim::RgbFrame& frame) const {
+  ordered_json people = ordered_json::array();
+  if (frame.keypoints.detected) {
+    ordered_json pose = ordered_json::array();
+    for (const sim::Keypoint2d& k : frame.keypoints.keypoints) {
+      pose.push_back(round_to(k.u, kPixelDecimals));
+      pose.push_back(round_to(k.v, kPixelDecimals));
+      pose.push_back(round_to(k.c, kConfidenceDecimals));
+    }
+    const ordered_json empty = ordered_json::array();
+    people.push_back({{"person_id", {-1}},
+                      {"pose_keypoints_2d", pose},
+                      {"face_keypoints_2d", empty},
+                      {"hand_left_keypoints_2d", empty},
+                      {"hand_right_keypoints_2d", empty},
+                      {"pose_keypoints_3d", empty},
+                      {"face_keypoints_3d", empty},
+                      {"hand_left_keypoints_3d", empty},
+                      {"hand_right_keypoints_3d", empty}});
+  }
+  const ordered_json doc = {{"version", 1.3}, {"people", people}};
+  write_file_atomic(dir_ / "openpose" / json_file_name(frame.index), doc.dump() + "\n");
+}
+
+void RgbSensorWriter::close() {
+  keypoints_->close();
+  truth_->close();
+  frames_->close();
+}
+
+}  // namespace gaitbench::datasets

@@ -1,0 +1,128 @@
+// The Simulator's RGB cameras: each frame is one render of the camera's undistorted canvas
+// (RgbCamera::render_camera), from which the BODY_25 detector reads occlusion, the 23 joints'
+// visibility is found as for depth sensors, and, when asked, the colour preview is shaded.
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/body/body25_landmarks.h"
+#include "sim/core/errors.h"
+#include "sim/core/random.h"
+#include "sim/core/units.h"
+#include "sim/scene/simulator.h"
+#include "sim/sensors/keypoint_detector.h"
+#include "sim/sensors/rgb_camera.h"
+
+namespace gaitbench::sim {
+
+struct Simulator::RgbModel {
+  RgbModel(const RgbCameraParams& camera_params, const KeypointDetectorParams& detector_params)
+      : camera(camera_params), detector(detector_params, camera.camera()) {}
+  RgbCamera camera;
+  KeypointDetector detector;
+  Body25Landmarks landmarks{};
+  uint64_t keypoint_key = 0;  // stable_hash("keypoints:<id>")
+  DepthSensorInfo view;       // the canvas as a depth sensor, for compute_visibility
+  DepthFrame joints;          // scratch: compute_visibility's output (joints only)
+  std::array<Eigen::Vector3d, kBody25Count> p_W;
+  std::array<Eigen::Vector3d, kBody25Count> p_C;
+};
+
+void Simulator::RgbModelDeleter::operator()(RgbModel* model) const { delete model; }
+
+void Simulator::build_rgb_sensor(const SensorSpec& spec) {
+  RgbCameraParams cp;
+  cp.width = spec.resolution[0];
+  cp.height = spec.resolution[1];
+  cp.fx_px = spec.fx_px;
+  cp.fy_px = spec.fy_px;
+  cp.cx_px = spec.cx_px;
+  cp.cy_px = spec.cy_px;
+  cp.rate_hz = spec.rate_hz;
+  if (spec.distortion) {
+    const auto& d = *spec.distortion;
+    cp.distortion = BrownDistortion{d[0], d[1], d[2], d[3], d[4]};
+  }
+  KeypointDetectorParams kp;
+  kp.noise = options_.noise && spec.noise;
+  std::unique_ptr<RgbModel, RgbModelDeleter> model;
+  try {
+    model.reset(new RgbModel(cp, kp));
+  } catch (const ParamError& e) {
+    throw InputError("sensors." + spec.id + "." + e.field() + ": " + e.rule());
+  }
+  if (body_) model->landmarks = body25_landmarks(*body_);
+  model->keypoint_key = stable_hash("keypoints:" + spec.id);
+  model->view.camera = model->camera.render_camera();
+  model->view.render_camera = model->view.camera;
+  model->view.min_range_m = 0.0;
+  model->view.max_range_m = 30.0;
+
+  RgbSensorInfo info;
+  info.id = spec.id;
+  info.type = spec.type;
+  info.camera = model->camera.camera();
+  info.render_camera = model->camera.render_camera();
+  info.rate_hz = spec.rate_hz;
+  info.noise = kp.noise;
+  info.on_rollator = spec.mount == "rollator";
+  const Eigen::Vector3d rpy(deg_to_rad(spec.rpy_deg[0]), deg_to_rad(spec.rpy_deg[1]),
+                            deg_to_rad(spec.rpy_deg[2]));
+  info.X_MB = make_pose_xyz_rpy(Eigen::Vector3d(spec.xyz_m[0], spec.xyz_m[1], spec.xyz_m[2]), rpy);
+  const Eigen::Vector3d err_rpy(deg_to_rad(spec.calibration_error_rpy_deg[0]),
+                                deg_to_rad(spec.calibration_error_rpy_deg[1]),
+                                deg_to_rad(spec.calibration_error_rpy_deg[2]));
+  const Eigen::Vector3d err_xyz(spec.calibration_error_xyz_m[0], spec.calibration_error_xyz_m[1],
+                                spec.calibration_error_xyz_m[2]);
+  info.X_MC = info.X_MB * body_to_optical();
+  info.X_MC_calibrated = info.X_MB * make_pose_xyz_rpy(err_xyz, err_rpy) * body_to_optical();
+  info.frame_count = model->camera.frame_count(scene_.duration_s);
+  info.preview_every = spec.preview_every;
+  info.openpose_json = spec.openpose_json;
+  rgb_sensors_.push_back(std::move(info));
+  rgb_models_.push_back(std::move(model));
+}
+
+Stamp Simulator::rgb_frame_time(size_t sensor, int64_t frame) const {
+  return rgb_models_.at(sensor)->camera.frame_time(frame);
+}
+
+void Simulator::render_rgb_frame(size_t sensor, int64_t frame, RgbFrame& out, bool preview) {
+  const RgbSensorInfo& info = rgb_sensors_.at(sensor);
+  RgbModel& model = *rgb_models_[sensor];
+  out.index = frame;
+  out.stamp = rgb_frame_time(sensor, frame);
+  motion_at(out.stamp, state_);
+
+  const auto& objects = world_->objects();
+  for (size_t i = 0; i < objects.size(); ++i) {
+    draw_items_[i] = {handles_[i], object_pose(objects[i], state_)};
+  }
+  RenderCamera camera;
+  camera.intrinsics = info.render_camera;
+  camera.X_WC = (info.on_rollator ? state_.X_WR : Pose::Identity()) * info.X_MC;
+  camera.near_m = 0.05;
+  camera.far_m = 30.0;
+  renderer_->render(camera, draw_items_, render_out_);
+
+  if (body_) {
+    body25_positions(model.landmarks, state_.body, model.p_W);
+    const Pose X_CW = camera.X_WC.inverse();
+    for (size_t k = 0; k < model.p_W.size(); ++k) model.p_C[k] = X_CW * model.p_W[k];
+    model.detector.observe(model.landmarks, model.p_C, info.render_camera, render_out_.depth,
+                           render_out_.labels, out.truth);
+  } else {
+    out.truth = KeypointTruth{};
+  }
+  RandomStream rng(scene_.seed, model.keypoint_key, static_cast<uint64_t>(frame));
+  model.detector.detect(out.truth, rng, out.keypoints);
+
+  compute_visibility(model.view, camera.X_WC, state_, render_out_.depth, render_out_.labels,
+                     model.joints);
+  out.p_RJ = model.joints.p_RJ;
+  out.visible = model.joints.visible;
+  out.has_preview = preview;
+  if (preview) model.camera.shade(render_out_.depth, render_out_.labels, out.preview);
+}
+
+}  // namespace gaitbench::sim

@@ -1,0 +1,170 @@
+#pragma once
+// An OpenPose-like 2D keypoint detector on the BODY_25 set (sim/body/body25_landmarks.h): what a
+// tracker fed by OpenPose on an RGB camera's frames would be handed, made from the exact landmarks
+// and the noise-free render of the camera's view, with OpenPose's characteristic failures.
+//
+// Per frame, in two steps:
+//  1. observe(): each landmark's exact image position (the camera's projection with its lens
+//     distortion), whether it is in view (in front of the camera and inside the image), and
+//     whether it is occluded. Occlusion is read from the render: at the landmark's pixel (and its
+//     neighbours within occlusion_search_px) the label buffer must show one of the landmark's own
+//     part labels at a depth no nearer than the landmark's depth less the depth it may lie below
+//     its surface and occlusion_depth_tolerance_m; else something else (another limb, the
+//     rollator, the far side of its own foot) is in front of it. The person's image height is
+//     the vertical extent of all landmarks' projections (also those outside the image).
+//     Whether the legs cross in the image: the two shanks' (knee to ankle) or feet's (heel to big
+//     toe) image segments intersect (a side view at mid-swing, a crossover step).
+//  2. detect(): from the truth and this frame's random stream,
+//     - a landmark out of view is never reported (0, 0, 0: OpenPose's "missed");
+//     - a visible landmark is missed at its group's miss rate (the feet far more often than the
+//       hips: seed 003 lost the feet in most frames of its back views and the ankles' angles were
+//       unusable, while hips and knees were tracked); otherwise it is reported at the exact
+//       position plus isotropic Gaussian pixel noise of sigma = its group's sigma_fraction times
+//       the person's image height, with a "good" confidence, uniform in
+//       [good_confidence_min, good_confidence_max];
+//     - an occluded landmark is missed at occluded_miss_rate; otherwise OpenPose guesses it from
+//       the limb it belongs to: reported with occluded_sigma_factor times the noise and a
+//       "doubtful" confidence, uniform in [doubtful_confidence_min, doubtful_confidence_max], all
+//       below confidence_threshold (what users of OpenPose filter at);
+//     - a point whose noisy position leaves the image is missed;
+//     - left/right swaps: the two legs' keypoints (hip, knee, ankle, toes, heel) trade sides with
+//       probability leg_swap_rate a frame, leg_swap_rate_crossed when the legs cross in the
+//       image; the arms' (shoulder, elbow, wrist) with arm_swap_rate. A swap moves the positions
+//       and confidences as reported, so LKnee then holds the right knee's detection.
+//     - a person smaller than min_person_height_px, or with no landmark in view, is not detected
+//       at all (every keypoint 0, 0, 0).
+// Every effect can be switched off by name (KeypointDetectorEffects); noise = false switches all
+// off: every landmark in view is reported at its exact position with good_confidence_max.
+//
+// Defaults and sources. Seed 003 (D'Antonio et al. 2021, OpenPose BODY_25 on two 720x1280
+// webcams at 60 Hz, treadmill walking): reprojection RMSE of OpenPose's points 9.9 / 10.6 px for
+// the right / left hip and 21.7 / 15.9 px for the knees, for a subject filling about 1150 px of
+// the image's height (0.15 cm a pixel); the distance of a point to the epipolar line of its
+// match carries both views' errors, so one view's sigma per axis is about RMSE / sqrt(2): hips
+// about 0.006 of the person's height, knees about 0.011; the pelvis marker itself gave 1.3 px.
+// The same paper: feet lost in most frames of the back views, ankle trajectories unusable in
+// all. Head, shoulder and arm levels are engineering choices below the hips' (faces and shoulders
+// are OpenPose's most reliable parts on COCO). Miss and swap rates and confidence ranges are
+// uncalibrated choices within what OpenPose users report; they are parameters so that their cost
+// on a tracker can be measured.
+//
+// Randomness: one RandomStream per frame, RandomStream(seed, "keypoints:<sensor id>", frame).
+// Keypoint k draws from block 8 k on (two normals, then three uniforms: miss, occluded miss,
+// confidence), the swaps from block 1024 (legs, then arms), whatever the truth and the effects,
+// so each keypoint's draws are fixed by (seed, sensor, frame, k).
+// Cost: a few microseconds a frame (bench/micro/rgb_camera_benchmark.cc); nothing is allocated.
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+#include "sim/body/body25_landmarks.h"
+#include "sim/core/camera.h"
+#include "sim/core/image.h"
+#include "sim/core/random.h"
+
+namespace gaitbench::sim {
+
+struct KeypointDetectorEffects {
+  bool position_noise = true;  // Gaussian pixel noise
+  bool misses = true;          // random misses of visible keypoints by group
+  bool occlusion = true;       // occluded keypoints missed or guessed with doubtful confidence
+  bool swaps = true;           // left/right swaps of legs and arms
+
+  static constexpr std::array<std::string_view, 4> kNames = {"position_noise", "misses",
+                                                             "occlusion", "swaps"};
+  static KeypointDetectorEffects none();
+  bool* find(std::string_view name);  // nullptr when there is no such effect
+};
+
+struct KeypointDetectorParams {
+  bool noise = true;                // master switch: false = exact, every effect off
+  KeypointDetectorEffects effects;  // each effect, when noise is on
+  // Pixel noise sigma per axis as a fraction of the person's image height, by Body25Group
+  // (head, shoulder, arm, hip, knee, ankle, foot). Hips and knees from seed 003 (see above), the
+  // rest engineering choices: a few px at 720p for a whole person.
+  std::array<double, kBody25GroupCount> sigma_fraction = {0.004, 0.005, 0.008, 0.006,
+                                                          0.011, 0.012, 0.014};
+  // Share of visible keypoints missed, by group (same order): feet far more than hips (seed 003);
+  // uncalibrated choices.
+  std::array<double, kBody25GroupCount> miss_rate = {0.02, 0.01, 0.04, 0.01, 0.03, 0.08, 0.25};
+  double occluded_miss_rate = 0.6;     // share of occluded keypoints missed; the rest guessed
+  double occluded_sigma_factor = 3.0;  // noise of a guessed (occluded) keypoint, x its group's
+  double occlusion_depth_tolerance_m = 0.03;  // m, slack of the depth test (engineering choice)
+  int occlusion_search_px = 1;  // px: the landmark's pixel and neighbours this far (a 3x3 block)
+  double leg_swap_rate = 0.01;  // per frame, legs apart (uncalibrated choice)
+  double leg_swap_rate_crossed = 0.15;  // per frame while the legs cross in the image (choice)
+  double arm_swap_rate = 0.005;         // per frame (uncalibrated choice)
+  double good_confidence_min = 0.55;    // confidence of a well-seen keypoint, uniform in [min, max]
+  double good_confidence_max = 0.95;
+  double doubtful_confidence_min = 0.05;  // of a guessed (occluded) keypoint
+  double doubtful_confidence_max = 0.35;
+  double confidence_threshold = 0.4;   // doubtful points fall below it, good ones not (checked)
+  double min_person_height_px = 40.0;  // px: smaller people are not detected (choice)
+
+  void validate() const;  // throws ParamError naming the field
+  KeypointDetectorEffects active_effects() const {
+    return noise ? effects : KeypointDetectorEffects::none();
+  }
+};
+
+// One reported keypoint, as OpenPose writes it: pixel position and confidence; 0, 0, 0 = missed.
+struct Keypoint2d {
+  double u = 0.0;  // px, (0, 0) = centre of the top-left pixel
+  double v = 0.0;
+  double c = 0.0;
+  bool missed() const { return c == 0.0; }
+};
+
+// What observe() finds: the exact landmarks in the image.
+struct KeypointTruth {
+  std::array<Eigen::Vector2d, kBody25Count> uv;  // exact projection (with distortion), px
+  std::array<bool, kBody25Count> in_view{};      // in front of the camera and inside the image
+  std::array<bool, kBody25Count> occluded{};     // in view but hidden (label and depth test)
+  double person_height_px = 0.0;  // vertical extent of every landmark's projection; 0 = none
+  bool legs_crossed = false;      // shanks' or feet's image segments intersect
+  bool present = false;           // a subject in front of the camera
+};
+
+// One frame's detections.
+struct KeypointFrame {
+  std::array<Keypoint2d, kBody25Count> keypoints;
+  bool legs_swapped = false;
+  bool arms_swapped = false;
+  bool detected = false;  // the person was detected (some keypoint reported)
+};
+
+class KeypointDetector {
+ public:
+  // `camera` is the RGB camera's own (distorted) pixels. Throws ParamError for bad params.
+  KeypointDetector(const KeypointDetectorParams& params, const PinholeCamera& camera);
+
+  const KeypointDetectorParams& params() const { return params_; }
+  const PinholeCamera& camera() const { return camera_; }
+
+  // Step 1. `p_C` are the landmarks in the camera's optical frame; `render_camera`, `depth_m` and
+  // `labels` the noise-free render of the same view (an undistorted pinhole canvas, as
+  // RgbCamera::render_camera() gives; its depth is optical z). Empty images skip the occlusion
+  // test (nothing occluded).
+  void observe(const Body25Landmarks& landmarks,
+               const std::array<Eigen::Vector3d, kBody25Count>& p_C,
+               const PinholeCamera& render_camera, const DepthImageF& depth_m,
+               const LabelImage& labels, KeypointTruth& truth) const;
+  // Step 2, with this frame's stream RandomStream(seed, "keypoints:<id>", frame).
+  void detect(const KeypointTruth& truth, RandomStream& rng, KeypointFrame& out) const;
+
+  // Block of the stream keypoint k starts at, and the swaps' block (see the header comment).
+  static constexpr uint64_t kBlocksPerKeypoint = 8;
+  static constexpr uint64_t kSwapBlock = 1024;
+
+ private:
+  bool occluded(const Body25Landmark& landmark, const Eigen::Vector3d& p_C,
+                const PinholeCamera& render_camera, const DepthImageF& depth_m,
+                const LabelImage& labels) const;
+
+  KeypointDetectorParams params_;
+  KeypointDetectorEffects effects_;  // in force
+  PinholeCamera camera_;
+};
+
+}  // namespace gaitbench::sim
