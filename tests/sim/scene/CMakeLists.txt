@@ -1,1 +1,1 @@
-gaitbench_add_test(sim_scene_test SOURCES scene_loader_test.cc sensor_checks_test.cc simulator_test.cc LIBS gaitbench_sim)
+gaitbench_add_test(sim_scene_test SOURCES scene_loader_test.cc sensor_checks_test.cc simulator_test.cc simulator_rgb_test.cc LIBS gaitbench_sim)
