@@ -1,1 +1,1 @@
-gaitbench_add_test(sim_body_test SOURCES skeleton_test.cc anthropometry_test.cc body_mesh_test.cc LIBS gaitbench_sim)
+gaitbench_add_test(sim_body_test SOURCES skeleton_test.cc anthropometry_test.cc body_mesh_test.cc body25_landmarks_test.cc LIBS gaitbench_sim)
