@@ -17,8 +17,10 @@
 // ambient + diffuse |cos(angle between the surface normal and the viewing ray)|, the normal
 // estimated from the canvas depth by the cross product of the back-projected neighbours' tangents
 // (the neighbour of smaller depth step on each axis, so depth edges do not bend normals).
-// Background is a flat pale grey-blue. Cost: a few ms a frame at 1280x720 on one core
-// (bench/micro/rgb_camera_benchmark.cc); shade() allocates nothing once `out` has the size.
+// Background is a flat pale grey-blue. Cost: about 15 ms of CPU a frame at 1280x720, against
+// about 24 ms for the render itself on one llvmpipe thread (bench/micro/rgb_camera_benchmark.cc),
+// so previews are made only on the frames that write one; shade() allocates nothing once `out`
+// has the size.
 //
 // Defaults: seed 003 (D'Antonio et al. 2021): two Logitech Brio webcams at 60 Hz, 1280x720
 // (written "720x1280" there; the shipped scenes mount them portrait, as the paper framed the
