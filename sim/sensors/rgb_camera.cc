@@ -53,6 +53,11 @@ std::array<Rgb8, 256> make_palette() {
   return p;
 }
 
+const std::array<Rgb8, 256>& palette_table() {
+  static const std::array<Rgb8, 256> kPalette = make_palette();
+  return kPalette;
+}
+
 uint8_t scale(uint8_t c, float s) {
   return static_cast<uint8_t>(std::min(255.0f, static_cast<float>(c) * s + 0.5f));
 }
@@ -122,11 +127,11 @@ RgbCamera::RgbCamera(const RgbCameraParams& params)
     render_camera_.height = static_cast<int>(std::ceil(v_hi)) + 1 - top + 1;
     render_camera_.cx = camera_.cx - left;
     render_camera_.cy = camera_.cy - top;
-    source_.resize(cu.size());
+    source_u_.resize(cu.size());
+    source_v_.resize(cu.size());
     for (size_t i = 0; i < cu.size(); ++i) {
-      const int u = static_cast<int>(std::lround(cu[i])) - left;
-      const int v = static_cast<int>(std::lround(cv[i])) - top;
-      source_[i] = v * render_camera_.width + u;
+      source_u_[i] = static_cast<uint16_t>(std::lround(cu[i]) - left);
+      source_v_[i] = static_cast<uint16_t>(std::lround(cv[i]) - top);
     }
   }
   ray_x_.resize(static_cast<size_t>(render_camera_.width));
@@ -145,10 +150,7 @@ int64_t RgbCamera::frame_count(double duration_s) const {
   return static_cast<int64_t>(std::ceil(duration_s * params_.rate_hz - 1e-9));
 }
 
-Rgb8 RgbCamera::palette(uint8_t label) {
-  static const std::array<Rgb8, 256> kPalette = make_palette();
-  return kPalette[label];
-}
+Rgb8 RgbCamera::palette(uint8_t label) { return palette_table()[label]; }
 
 void RgbCamera::check_canvas(const DepthImageF& depth_m, const LabelImage& labels) const {
   if (depth_m.width() != render_camera_.width || depth_m.height() != render_camera_.height ||
@@ -168,63 +170,40 @@ void RgbCamera::shade(const DepthImageF& depth_m, const LabelImage& labels,
   if (out.width() != w || out.height() != h) out.resize(w, h);
   const float ambient = static_cast<float>(params_.ambient);
   const float diffuse = static_cast<float>(params_.diffuse);
+  const float fx = static_cast<float>(render_camera_.fx);
+  const float fy = static_cast<float>(render_camera_.fy);
   const float* z = depth_m.data();
-  // One canvas pixel's colour: the label's palette entry under a headlight.
+  const uint8_t* label = labels.data();
+  const std::array<Rgb8, 256>& palette_of = palette_table();
+  // The smaller of the two one-sided steps to a valid neighbour (0 when there is none), so depth
+  // edges do not bend the normal.
+  const auto step = [](float z0, float a, float b) {
+    const bool a_ok = a > 0.0f, b_ok = b > 0.0f;
+    const float da = z0 - a, db = b - z0;
+    if (a_ok && b_ok) return std::abs(da) <= std::abs(db) ? da : db;
+    return a_ok ? da : b_ok ? db : 0.0f;
+  };
+  // One canvas pixel. With P = z (x, y, 1) and the surface's depth gradient g = (fx z_u, fy z_v)
+  // / z, the normal is n ~ (-g_u, -g_v, 1 + g_u x + g_v y) and n . (x, y, 1) = 1 exactly, so the
+  // headlight's cosine is 1 / (|n| |ray|): one square root a pixel.
   const auto colour = [&](int u, int v) -> Rgb8 {
     const size_t i = static_cast<size_t>(v) * static_cast<size_t>(cw) + static_cast<size_t>(u);
     const float z0 = z[i];
     if (!(z0 > 0.0f)) return kBackground;
-    const Rgb8 base = palette(labels.data()[i]);
-    const float x0 = ray_x_[static_cast<size_t>(u)];
-    const float y0 = ray_y_[static_cast<size_t>(v)];
-    // Tangents to the neighbour of smaller depth step on each axis (signed toward +u, +v).
-    float tu[3] = {0, 0, 0}, tv[3] = {0, 0, 0};
-    bool have_u = false, have_v = false;
-    {
-      const float zl = u > 0 ? z[i - 1] : 0.0f;
-      const float zr = u + 1 < cw ? z[i + 1] : 0.0f;
-      const bool l_ok = zl > 0.0f, r_ok = zr > 0.0f;
-      if (l_ok || r_ok) {
-        const bool use_r = r_ok && (!l_ok || std::abs(zr - z0) <= std::abs(zl - z0));
-        const int un = use_r ? u + 1 : u - 1;
-        const float zn = use_r ? zr : zl;
-        const float s = use_r ? 1.0f : -1.0f;
-        const float xn = ray_x_[static_cast<size_t>(un)];
-        tu[0] = s * (zn * xn - z0 * x0);
-        tu[1] = s * (zn - z0) * y0;
-        tu[2] = s * (zn - z0);
-        have_u = true;
-      }
-    }
-    {
-      const float zu = v > 0 ? z[i - static_cast<size_t>(cw)] : 0.0f;
-      const float zd = v + 1 < ch ? z[i + static_cast<size_t>(cw)] : 0.0f;
-      const bool u_ok = zu > 0.0f, d_ok = zd > 0.0f;
-      if (u_ok || d_ok) {
-        const bool use_d = d_ok && (!u_ok || std::abs(zd - z0) <= std::abs(zu - z0));
-        const int vn = use_d ? v + 1 : v - 1;
-        const float zn = use_d ? zd : zu;
-        const float s = use_d ? 1.0f : -1.0f;
-        const float yn = ray_y_[static_cast<size_t>(vn)];
-        tv[0] = s * (zn - z0) * x0;
-        tv[1] = s * (zn * yn - z0 * y0);
-        tv[2] = s * (zn - z0);
-        have_v = true;
-      }
-    }
-    float lambert = 1.0f;
-    if (have_u && have_v) {
-      const float n0 = tu[1] * tv[2] - tu[2] * tv[1];
-      const float n1 = tu[2] * tv[0] - tu[0] * tv[2];
-      const float n2 = tu[0] * tv[1] - tu[1] * tv[0];
-      const float nn = n0 * n0 + n1 * n1 + n2 * n2;
-      const float rr = x0 * x0 + y0 * y0 + 1.0f;
-      if (nn > 0.0f) lambert = std::abs(n0 * x0 + n1 * y0 + n2) / std::sqrt(nn * rr);
-    }
+    const float z_u = step(z0, u > 0 ? z[i - 1] : 0.0f, u + 1 < cw ? z[i + 1] : 0.0f);
+    const float z_v = step(z0, v > 0 ? z[i - static_cast<size_t>(cw)] : 0.0f,
+                           v + 1 < ch ? z[i + static_cast<size_t>(cw)] : 0.0f);
+    const float x = ray_x_[static_cast<size_t>(u)];
+    const float y = ray_y_[static_cast<size_t>(v)];
+    const float gu = fx * z_u / z0;
+    const float gv = fy * z_v / z0;
+    const float nz = 1.0f + gu * x + gv * y;
+    const float lambert = 1.0f / std::sqrt((gu * gu + gv * gv + nz * nz) * (x * x + y * y + 1.0f));
     const float s = ambient + diffuse * lambert;
+    const Rgb8 base = palette_of[label[i]];
     return Rgb8{scale(base.r, s), scale(base.g, s), scale(base.b, s)};
   };
-  if (source_.empty()) {
+  if (source_u_.empty()) {
     for (int v = 0; v < h; ++v) {
       Rgb8* row = out.row(v);
       for (int u = 0; u < w; ++u) row[u] = colour(u, v);
@@ -233,8 +212,10 @@ void RgbCamera::shade(const DepthImageF& depth_m, const LabelImage& labels,
   }
   for (int v = 0; v < h; ++v) {
     Rgb8* row = out.row(v);
-    const int32_t* src = source_.data() + static_cast<size_t>(v) * static_cast<size_t>(w);
-    for (int u = 0; u < w; ++u) row[u] = colour(src[u] % cw, src[u] / cw);
+    const size_t first = static_cast<size_t>(v) * static_cast<size_t>(w);
+    const uint16_t* su = source_u_.data() + first;
+    const uint16_t* sv = source_v_.data() + first;
+    for (int u = 0; u < w; ++u) row[u] = colour(su[u], sv[u]);
   }
 }
 
@@ -245,12 +226,12 @@ void RgbCamera::resample_labels(const LabelImage& canvas, LabelImage& out) const
   if (out.width() != camera_.width || out.height() != camera_.height) {
     out.resize(camera_.width, camera_.height);
   }
-  if (source_.empty()) {
+  if (source_u_.empty()) {
     std::copy(canvas.data(), canvas.data() + canvas.size(), out.data());
     return;
   }
-  for (size_t i = 0; i < source_.size(); ++i) {
-    out.data()[i] = canvas.data()[static_cast<size_t>(source_[i])];
+  for (size_t i = 0; i < source_u_.size(); ++i) {
+    out.data()[i] = canvas.at(source_u_[i], source_v_[i]);
   }
 }
 

@@ -15,8 +15,8 @@
 // Preview colour (shade()): a fixed colour per part label (palette(), clothing-like: shirt,
 // trousers, skin, shoes; left limbs lighter than right) times a headlight Lambert term,
 // ambient + diffuse |cos(angle between the surface normal and the viewing ray)|, the normal
-// estimated from the canvas depth by the cross product of the back-projected neighbours' tangents
-// (the neighbour of smaller depth step on each axis, so depth edges do not bend normals).
+// estimated from the canvas depth's gradient (on each axis the one-sided step to the neighbour of
+// smaller depth step, so depth edges do not bend normals).
 // Background is a flat pale grey-blue. Cost: about 15 ms of CPU a frame at 1280x720, against
 // about 24 ms for the render itself on one llvmpipe thread (bench/micro/rgb_camera_benchmark.cc),
 // so previews are made only on the frames that write one; shade() allocates nothing once `out`
@@ -88,9 +88,10 @@ class RgbCamera {
   RgbCameraParams params_;
   PinholeCamera camera_;
   PinholeCamera render_camera_;
-  std::vector<int32_t> source_;  // sensor pixel -> canvas pixel index; empty: the identity
-  std::vector<float> ray_x_;     // canvas column -> (u - cx) / fx
-  std::vector<float> ray_y_;     // canvas row -> (v - cy) / fy
+  std::vector<uint16_t> source_u_;  // sensor pixel -> canvas column; empty: the identity
+  std::vector<uint16_t> source_v_;  // sensor pixel -> canvas row
+  std::vector<float> ray_x_;        // canvas column -> (u - cx) / fx
+  std::vector<float> ray_y_;        // canvas row -> (v - cy) / fy
 };
 
 }  // namespace gaitbench::sim
