@@ -70,6 +70,10 @@ struct SensorSpec {
   // Noise effects switched by name (sim/sensors/sensor_catalog.h noise_effect_names); an effect
   // not named keeps its default (on). Sorted by name, so a written scene reads back the same.
   std::map<std::string, bool> noise_effects;
+  // rgb_camera only (other types reject them when set):
+  std::optional<std::array<double, 5>> distortion;  // Brown k1, k2, p1, p2, k3; none when absent
+  int preview_every = 0;       // write a colour preview PNG every N frames; 0 = none
+  bool openpose_json = false;  // also write OpenPose's JSON per frame (openpose/)
 
   bool operator==(const SensorSpec&) const = default;  // field by field (tests, round trips)
 };

@@ -192,6 +192,11 @@ std::string scene_to_yaml(const Scene& scene) {
         w.section(4, "noise_effects");
         for (const auto& [name, on] : c.noise_effects) w.line(6, name, on ? "true" : "false");
       }
+      if (c.distortion) w.line(4, "distortion", flow(*c.distortion));
+      if (c.type == "rgb_camera") {
+        w.line(4, "preview_every", std::to_string(c.preview_every));
+        w.line(4, "openpose_json", boolean(c.openpose_json));
+      }
     }
   }
 
