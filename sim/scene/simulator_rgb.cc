@@ -45,6 +45,9 @@ void Simulator::build_rgb_sensor(const SensorSpec& spec) {
   }
   KeypointDetectorParams kp;
   kp.noise = options_.noise && spec.noise;
+  for (const auto& [name, on] : spec.noise_effects) {
+    if (bool* flag = kp.effects.find(name)) *flag = on;  // names checked by the scene loader
+  }
   std::unique_ptr<RgbModel, RgbModelDeleter> model;
   try {
     model.reset(new RgbModel(cp, kp));

@@ -3,6 +3,7 @@
 #include <array>
 
 #include "sim/sensors/ir_sharp.h"
+#include "sim/sensors/keypoint_detector.h"
 #include "sim/sensors/kinect_v1.h"
 #include "sim/sensors/tof_sr4000.h"
 #include "sim/sensors/wheel_odometer.h"
@@ -50,6 +51,7 @@ std::span<const std::string_view> noise_effect_names(std::string_view type) {
   if (type == "tof_sr4000") return TofSr4000Effects::kNames;
   if (type == "ir_sharp") return IrSharpEffects::kNames;
   if (type == "wheel_odometer") return wheel_odometer_noise_effects();
+  if (type == "rgb_camera") return KeypointDetectorEffects::kNames;
   return {};
 }
 

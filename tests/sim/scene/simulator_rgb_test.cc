@@ -151,6 +151,40 @@ TEST(SimulatorRgbTest, WithoutNoiseKeypointsAreTheExactProjections) {
   }
 }
 
+// The detector's effects by name from the scene: with position noise alone switched off, every
+// keypoint that is seen and reported sits on its exact projection (misses and swaps stay on).
+TEST(SimulatorRgbTest, NoiseEffectsSwitchOffByName) {
+  Scene scene = shipped("treadmill_webcams_bb.yaml");
+  scene.sensors[0].noise_effects = {{"position_noise", false}, {"swaps", false}};
+  Simulator simulator(scene);
+  RgbFrame frame;
+  int exact = 0, missed = 0;
+  for (int64_t f = 0; f < 20; ++f) {
+    simulator.render_rgb_frame(0, f, frame);
+    for (size_t k = 0; k < frame.truth.uv.size(); ++k) {
+      if (frame.keypoints.keypoints[k].missed()) {
+        ++missed;
+        continue;
+      }
+      if (frame.keypoints.keypoints[k].c < 0.4) continue;  // an occluded point, guessed
+      EXPECT_EQ(frame.keypoints.keypoints[k].u, frame.truth.uv[k].x());
+      EXPECT_EQ(frame.keypoints.keypoints[k].v, frame.truth.uv[k].y());
+      ++exact;
+    }
+  }
+  EXPECT_GT(exact, 200);
+  EXPECT_GT(missed, 0);  // misses are still on
+  scene.sensors[0].noise_effects = {{"position_noise", true}};
+  Simulator noisy(scene);
+  noisy.render_rgb_frame(0, 3, frame);
+  int moved = 0;
+  for (size_t k = 0; k < frame.truth.uv.size(); ++k) {
+    moved += !frame.keypoints.keypoints[k].missed() &&
+             frame.keypoints.keypoints[k].u != frame.truth.uv[k].x();
+  }
+  EXPECT_GT(moved, 5);
+}
+
 TEST(SimulatorRgbTest, PreviewShowsTheSubjectInItsColours) {
   Scene scene = shipped("treadmill_webcams_bb.yaml");
   scene.sensors[0].distortion = std::array<double, 5>{-0.1, 0.01, 0, 0, 0};
