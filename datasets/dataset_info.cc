@@ -5,8 +5,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "datasets/checksums.h"
 #include "datasets/dataset_format.h"
 #include "datasets/png_io.h"
+#include "datasets/resume.h"
 #include "sim/core/errors.h"
 
 namespace gaitbench::datasets {
@@ -82,6 +84,25 @@ DatasetInfo inspect_dataset(const fs::path& dir, const InspectOptions& options) 
     info.problems.push_back("manifest.json: missing; the sequence did not finish");
   }
 
+  // Small files against the manifest's checksums: an edit that keeps a CSV's shape shows here.
+  if (manifest.is_object() && manifest.contains("checksums") && manifest["checksums"].is_object()) {
+    for (const auto& [file, sum] : manifest["checksums"].items()) {
+      const fs::path path = dir / file;
+      if (!fs::exists(path, ec)) {
+        info.problems.push_back(file + ": missing");
+        continue;
+      }
+      try {
+        if (!sum.is_string() || file_checksum(path) != sum.get<std::string>()) {
+          info.problems.push_back(file +
+                                  ": edited or damaged (its checksum is not the manifest's)");
+        }
+      } catch (const sim::RuntimeFailure& e) {
+        info.problems.push_back(file + ": unreadable: " + e.what());
+      }
+    }
+  }
+
   const auto joints = check_csv(dir / kJointsFile, kJointsFile, info.problems);
   if (info.has_manifest && static_cast<int64_t>(joints.size()) != info.ground_truth_samples) {
     info.problems.push_back(std::string(kJointsFile) + ": " + std::to_string(joints.size()) +
@@ -112,25 +133,33 @@ DatasetInfo inspect_dataset(const fs::path& dir, const InspectOptions& options) 
     } catch (const std::exception&) {
       info.problems.push_back(prefix + kIntrinsicsFile + ": missing or unreadable");
     }
-    const bool frames = fs::exists(sensor / kFramesFile, ec);
+    const bool frames =
+        fs::exists(sensor / kFramesFile, ec) || fs::is_directory(sensor / "depth", ec);
     const auto rows = check_csv(sensor / (frames ? kFramesFile : kReadingsFile),
                                 prefix + (frames ? kFramesFile : kReadingsFile), info.problems);
     summary.frames = static_cast<int64_t>(rows.size());
+    const bool amplitude = fs::is_directory(sensor / "amplitude", ec);
     if (frames) {
       for (const auto& row : rows) {
         const fs::path file = row[2];
-        const fs::path label_file = fs::path("labels") / file.filename();
-        for (const fs::path& f : {file, label_file}) {
+        std::vector<fs::path> images = {file, fs::path("labels") / file.filename()};
+        if (amplitude) images.push_back(fs::path("amplitude") / file.filename());
+        for (const fs::path& f : images) {
           if (!fs::exists(sensor / f, ec)) {
             info.problems.push_back(prefix + f.string() + ": missing");
             continue;
           }
-          if (!options.decode_images) continue;
+          if (!options.decode_images) {
+            if (!png_looks_whole(sensor / f)) {
+              info.problems.push_back(prefix + f.string() + ": damaged PNG (truncated)");
+            }
+            continue;
+          }
           try {
-            if (f == file) {
-              read_png(sensor / f, depth);
-            } else {
+            if (f.begin()->string() == "labels") {
               read_png(sensor / f, labels);
+            } else {
+              read_png(sensor / f, depth);
             }
           } catch (const sim::InputError&) {
             info.problems.push_back(prefix + f.string() + ": damaged PNG");

@@ -1,7 +1,8 @@
 #pragma once
 // What a dataset directory holds and whether it is whole: the manifest's account checked against
 // the files themselves (every frame file listed exists and decodes, CSV rows have their header's
-// columns, counts agree). A damaged dataset is described, never crashed on.
+// columns, counts agree, the small files match the manifest's checksums). A damaged dataset is
+// described, never crashed on.
 
 #include <cstdint>
 #include <filesystem>
@@ -31,7 +32,9 @@ struct DatasetInfo {
 };
 
 struct InspectOptions {
-  bool decode_images = true;  // decode every frame PNG (slow on big datasets, catches truncation)
+  // Decode every frame PNG (slow on big datasets; catches any damage through PNG's CRCs). When
+  // false, only that each one is there and ends whole (truncation).
+  bool decode_images = true;
 };
 
 // Throws sim::InputError when `dir` is not a dataset directory at all.

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "datasets/checksums.h"
 #include "datasets/dataset_format.h"
 #include "sim/core/errors.h"
 #include "sim/core/part_labels.h"
@@ -67,7 +68,7 @@ DatasetWriter::DatasetWriter(fs::path dir, const sim::Simulator& simulator,
   if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec)) {
     throw sim::InputError(dir_.string() + ": exists and is not a directory");
   }
-  if (fs::is_directory(dir_, ec) && !fs::is_empty(dir_, ec)) {
+  if (!options_.resume && fs::is_directory(dir_, ec) && !fs::is_empty(dir_, ec)) {
     throw sim::InputError(dir_.string() +
                           ": exists and is not empty; choose another --out or "
                           "remove it");
@@ -230,6 +231,12 @@ void DatasetWriter::write_depth_frame(size_t sensor, const sim::DepthFrame& fram
   ++out.frame_count;
 }
 
+void DatasetWriter::write_salvaged_frame(size_t sensor, const std::string& row) {
+  SensorOut& out = sensors_.at(sensor);
+  out.frames->text(row).end_row();
+  ++out.frame_count;
+}
+
 void DatasetWriter::write_gait(const std::vector<sim::GaitEvent>& events,
                                const std::vector<sim::StrideRecord>& strides) {
   CsvFile events_csv(dir_ / kEventsFile, {"t_s", "side", "event"});
@@ -281,6 +288,7 @@ void DatasetWriter::finish() {
                            {"gt_samples", gt_count_},
                            {"frames", frames},
                            {"labels", labels},
+                           {"checksums", sequence_checksums(dir_)},
                            {"complete", true}};
   write_file_atomic(dir_ / kManifestFile, manifest.dump(2) + "\n", /*sync=*/true);
 }

@@ -18,12 +18,14 @@ namespace gaitbench::datasets {
 
 struct DatasetWriterOptions {
   PngWriteOptions png;
+  bool resume = false;  // the directory may hold an interrupted run of the same scene (resume.h):
+                        // accepted, and every file is written anew or salvaged
 };
 
 class DatasetWriter {
  public:
-  // Refuses (sim::InputError) a directory that already holds a dataset or other files; creates it
-  // and writes scene.yaml (`scene_yaml`, the resolved scene).
+  // Refuses (sim::InputError) a directory that already holds a dataset or, unless options.resume,
+  // other files; creates it and writes scene.yaml (`scene_yaml`, the resolved scene).
   DatasetWriter(std::filesystem::path dir, const sim::Simulator& simulator,
                 const std::string& scene_yaml, const DatasetWriterOptions& options = {});
   ~DatasetWriter();
@@ -38,7 +40,10 @@ class DatasetWriter {
   // rest (FramePipeline); each kind must keep to one thread.
   void write_depth_frame(size_t sensor, const sim::DepthFrame& frame);
   void write_scalar_reading(size_t sensor, const sim::ScalarReading& reading);
-  // Closes every file and writes the manifest. Throws sim::RuntimeFailure on any write error.
+  // A frame an interrupted run left whole (resume): its frames.csv row as it was written.
+  void write_salvaged_frame(size_t sensor, const std::string& row);
+  // Closes every file and writes the manifest, with checksums of the small files (checksums.h).
+  // Throws sim::RuntimeFailure on any write error.
   void finish();
 
   const std::filesystem::path& dir() const { return dir_; }

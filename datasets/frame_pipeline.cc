@@ -31,17 +31,41 @@ sim::DepthFrame& FramePipeline::acquire() {
   return slots_[static_cast<size_t>(acquired_)];
 }
 
+void FramePipeline::write(const Job& job) {
+  if (job.row != nullptr) {
+    writer_.write_salvaged_frame(job.sensor, *job.row);
+  } else {
+    writer_.write_depth_frame(job.sensor, slots_[static_cast<size_t>(job.slot)]);
+  }
+}
+
 void FramePipeline::submit(size_t sensor) {
+  const Job job{acquired_, nullptr, sensor};
+  acquired_ = -1;
   if (!worker_.joinable()) {
     // One thread: write now, on the caller's thread.
-    writer_.write_depth_frame(sensor, slots_[static_cast<size_t>(acquired_)]);
-    free_.push_back(acquired_);
+    free_.push_back(job.slot);
+    write(job);
     return;
   }
   {
     std::lock_guard lock(mutex_);
     rethrow_locked();
-    queue_.emplace_back(acquired_, sensor);
+    queue_.push_back(job);
+  }
+  changed_.notify_all();
+}
+
+void FramePipeline::submit_salvaged(size_t sensor, const std::string* row) {
+  const Job job{-1, row, sensor};
+  if (!worker_.joinable()) {
+    write(job);
+    return;
+  }
+  {
+    std::lock_guard lock(mutex_);
+    rethrow_locked();
+    queue_.push_back(job);
   }
   changed_.notify_all();
 }
@@ -57,19 +81,19 @@ void FramePipeline::run() {
   while (true) {
     changed_.wait(lock, [this] { return stop_ || !queue_.empty(); });
     if (stop_) return;
-    const auto [slot, sensor] = queue_.front();
+    const Job job = queue_.front();
     queue_.pop_front();
     ++busy_;
     lock.unlock();
     std::exception_ptr error;
     try {
-      writer_.write_depth_frame(sensor, slots_[static_cast<size_t>(slot)]);
+      write(job);
     } catch (...) {
       error = std::current_exception();
     }
     lock.lock();
     --busy_;
-    free_.push_back(slot);
+    if (job.slot >= 0) free_.push_back(job.slot);
     if (error) {
       error_ = error;
       queue_.clear();

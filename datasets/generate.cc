@@ -9,6 +9,8 @@
 #include "datasets/dataset_writer.h"
 #include "datasets/file_util.h"
 #include "datasets/frame_pipeline.h"
+#include "datasets/progress.h"
+#include "datasets/resume.h"
 #include "sim/core/errors.h"
 #include "sim/scene/scene_writer.h"
 #include "sim/scene/simulator.h"
@@ -38,25 +40,6 @@ std::string human_bytes(uintmax_t bytes) {
   return text;
 }
 
-class Progress {
- public:
-  Progress(bool enabled, int64_t total) : enabled_(enabled), total_(total) {}
-  void update(int64_t done, double elapsed_s) {
-    if (!enabled_ || (done != total_ && elapsed_s - last_s_ < 0.25)) return;
-    last_s_ = elapsed_s;
-    const double rate = elapsed_s > 0 ? static_cast<double>(done) / elapsed_s : 0.0;
-    const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
-    std::fprintf(stderr, "\r%lld/%lld frames  %.1f frames/s  ETA %.0f s   ",
-                 static_cast<long long>(done), static_cast<long long>(total_), rate, eta);
-    if (done == total_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool enabled_;
-  int64_t total_;
-  double last_s_ = -1.0;
-};
-
 }  // namespace
 
 double GenerateSummary::frames_per_second() const {
@@ -71,6 +54,9 @@ std::string GenerateSummary::brief() const {
   for (const auto& [id, n] : frames) total += n;
   int64_t total_readings = 0;
   for (const auto& [id, n] : readings) total_readings += n;
+  if (already_complete) {
+    return scene + ": already complete in " + out.string() + " (--resume), nothing written";
+  }
   char line[320];
   std::snprintf(line, sizeof(line),
                 "%s: %lld frames from %zu camera(s) and %lld readings from %zu scalar sensor(s), "
@@ -78,12 +64,17 @@ std::string GenerateSummary::brief() const {
                 scene.c_str(), static_cast<long long>(total), frames.size(),
                 static_cast<long long>(total_readings), readings.size(), duration_s, wall_s,
                 real_time_factor(), human_bytes(bytes).c_str(), out.string().c_str());
+  if (frames_reused > 0) {
+    return line +
+           (", " + std::to_string(frames_reused) + " frames reused from the interrupted run");
+  }
   return line;
 }
 
 std::string GenerateSummary::full() const {
   std::ostringstream s;
   s << brief() << "\n";
+  if (already_complete) return s.str();
   s << "  " << (out / "manifest.json").string() << "   what the dataset holds (written last)\n";
   s << "  " << (out / "scene.yaml").string() << "      the resolved scene (seed " << seed
     << "); generating from it reproduces this directory\n";
@@ -107,6 +98,77 @@ std::string GenerateSummary::full() const {
   return s.str();
 }
 
+namespace {
+
+// One output of the sequence: a ground-truth sample or a sensor's frame or reading. A new sensor
+// kind adds a Kind, its events in collect_events and a case in the loop of generate_dataset.
+struct Event {
+  enum class Kind { kGroundTruth, kDepthFrame, kScalarReading };
+  sim::Stamp t;
+  Kind kind;
+  size_t sensor;  // index among the simulator's sensors of that kind
+  int64_t index;
+};
+
+// Every output in time order (ties: ground truth, then depth frames, then scalar readings, each
+// by sensor), the order the files are written in.
+std::vector<Event> collect_events(const sim::Simulator& simulator, int64_t& depth_frames) {
+  std::vector<Event> events;
+  for (int64_t i = 0; i < simulator.ground_truth_count(); ++i) {
+    events.push_back({simulator.ground_truth_time(i), Event::Kind::kGroundTruth, 0, i});
+  }
+  depth_frames = 0;
+  const auto& sensors = simulator.depth_sensors();
+  for (size_t s = 0; s < sensors.size(); ++s) {
+    for (int64_t i = 0; i < sensors[s].frame_count; ++i) {
+      const std::optional<sim::Stamp> t = simulator.depth_frame_time(s, i);
+      if (!t) continue;  // dropped before it reached the host
+      events.push_back({*t, Event::Kind::kDepthFrame, s, i});
+      ++depth_frames;
+    }
+  }
+  const auto& scalars = simulator.scalar_sensors();
+  for (size_t s = 0; s < scalars.size(); ++s) {
+    for (int64_t i = 0; i < scalars[s].reading_count; ++i) {
+      events.push_back({simulator.scalar_time(s, i), Event::Kind::kScalarReading, s, i});
+    }
+  }
+  std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) {
+    if (a.t != b.t) return a.t < b.t;
+    if (a.kind != b.kind) return a.kind < b.kind;
+    return a.sensor < b.sensor;
+  });
+  return events;
+}
+
+GenerateSummary summarize(const sim::Simulator& simulator, const GenerateOptions& options,
+                          const DatasetWriter* writer) {
+  GenerateSummary summary;
+  summary.out = options.out;
+  summary.scene = simulator.scene().name;
+  summary.seed = simulator.scene().seed;
+  summary.duration_s = simulator.scene().duration_s;
+  summary.ground_truth_samples = simulator.ground_truth_count();
+  const auto& sensors = simulator.depth_sensors();
+  for (size_t s = 0; s < sensors.size(); ++s) {
+    int64_t n = 0;
+    if (writer != nullptr) {
+      n = writer->frames_written(s);
+    } else {
+      for (int64_t i = 0; i < sensors[s].frame_count; ++i)
+        n += simulator.depth_frame_time(s, i) ? 1 : 0;
+    }
+    summary.frames.emplace_back(sensors[s].id, n);
+  }
+  for (const auto& s : simulator.scalar_sensors()) {
+    summary.readings.emplace_back(s.id, s.reading_count);
+  }
+  summary.bytes = directory_bytes(options.out);
+  return summary;
+}
+
+}  // namespace
+
 GenerateSummary generate_dataset(sim::Scene scene, const GenerateOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (options.duration_s) {
@@ -120,6 +182,10 @@ GenerateSummary generate_dataset(sim::Scene scene, const GenerateOptions& option
     if (fastest <= 0.0) fastest = scene.gt_rate_hz;
     // Just past the last frame's time, so exactly N frames fall in [0, duration).
     scene.duration_s = (static_cast<double>(*options.frames) - 0.5) / fastest;
+  }
+  // --no-noise goes into the scene itself, so the dataset's scene.yaml reproduces it.
+  if (!options.noise) {
+    for (sim::SensorSpec& s : scene.sensors) s.noise = false;
   }
   sim::SimulatorOptions sim_options;
   sim_options.noise = options.noise;
@@ -140,8 +206,23 @@ GenerateSummary generate_dataset(sim::Scene scene, const GenerateOptions& option
   }
   const std::string scene_yaml = sim::scene_to_yaml(written);
 
+  // Resume: a complete sequence is left alone; a partial one gives up what it holds whole.
+  ResumeState resume;
+  if (options.resume) {
+    const SequenceState state = sequence_state(options.out, scene_yaml);
+    if (state == SequenceState::kComplete) {
+      GenerateSummary summary = summarize(simulator, options, nullptr);
+      summary.already_complete = true;
+      summary.wall_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return summary;
+    }
+    if (state == SequenceState::kPartial) resume = ResumeState(options.out, simulator);
+  }
+
   DatasetWriterOptions writer_options;
   writer_options.png.compression_level = options.png_compression;
+  writer_options.resume = options.resume;
   DatasetWriter writer(options.out, simulator, scene_yaml, writer_options);
   for (const auto& [source, name] : meshes) {
     make_directories(options.out / "targets");
@@ -153,76 +234,47 @@ GenerateSummary generate_dataset(sim::Scene scene, const GenerateOptions& option
     }
   }
 
-  // Every output in time order: ground truth samples and each sensor's frames.
-  struct Event {
-    sim::Stamp t;
-    int stream;  // -1 = ground truth, else depth sensor index
-    int64_t index;
-  };
-  std::vector<Event> events;
-  const int64_t gt_count = simulator.ground_truth_count();
-  for (int64_t i = 0; i < gt_count; ++i) events.push_back({simulator.ground_truth_time(i), -1, i});
   int64_t total_frames = 0;
-  const auto& sensors = simulator.depth_sensors();
-  for (size_t s = 0; s < sensors.size(); ++s) {
-    for (int64_t i = 0; i < sensors[s].frame_count; ++i) {
-      const std::optional<sim::Stamp> t = simulator.depth_frame_time(s, i);
-      if (!t) continue;  // dropped before it reached the host
-      events.push_back({*t, static_cast<int>(s), i});
-      ++total_frames;
-    }
-  }
-  const auto& scalars = simulator.scalar_sensors();
-  constexpr int kScalarBase = 1 << 20;  // stream ids of scalar sensors: kScalarBase + index
-  for (size_t s = 0; s < scalars.size(); ++s) {
-    for (int64_t i = 0; i < scalars[s].reading_count; ++i) {
-      events.push_back({simulator.scalar_time(s, i), kScalarBase + static_cast<int>(s), i});
-    }
-  }
-  std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) {
-    return a.t != b.t ? a.t < b.t : a.stream < b.stream;
-  });
-
-  Progress progress(options.progress, total_frames);
+  const std::vector<Event> events = collect_events(simulator, total_frames);
+  Progress progress(options.progress, options.progress_label, total_frames);
   sim::MotionState state;
   sim::ScalarReading reading;
+  // Rendering (and noise) of a frame on this thread overlaps the encoding and writing of the
+  // previous ones on the pipeline's worker.
   FramePipeline pipeline(writer, options.threads);
   int64_t frames_done = 0;
+  int64_t frames_reused = 0;
   for (const Event& e : events) {
-    if (e.stream < 0) {
-      simulator.motion_at(e.t, state);
-      writer.write_ground_truth(e.t, state);
-      continue;
+    switch (e.kind) {
+      case Event::Kind::kGroundTruth:
+        simulator.motion_at(e.t, state);
+        writer.write_ground_truth(e.t, state);
+        break;
+      case Event::Kind::kScalarReading:
+        simulator.read_scalar(e.sensor, e.index, reading);
+        writer.write_scalar_reading(e.sensor, reading);
+        break;
+      case Event::Kind::kDepthFrame:
+        if (const std::string* row = resume.row(e.sensor, e.index, e.t)) {
+          pipeline.submit_salvaged(e.sensor, row);
+          ++frames_reused;
+        } else {
+          sim::DepthFrame& frame = pipeline.acquire();
+          simulator.render_depth_frame(e.sensor, e.index, frame);
+          pipeline.submit(e.sensor);
+        }
+        progress.update(++frames_done, frames_reused);
+        break;
     }
-    if (e.stream >= kScalarBase) {
-      simulator.read_scalar(static_cast<size_t>(e.stream - kScalarBase), e.index, reading);
-      writer.write_scalar_reading(static_cast<size_t>(e.stream - kScalarBase), reading);
-      continue;
-    }
-    sim::DepthFrame& frame = pipeline.acquire();
-    simulator.render_depth_frame(static_cast<size_t>(e.stream), e.index, frame);
-    pipeline.submit(static_cast<size_t>(e.stream));
-    ++frames_done;
-    progress.update(
-        frames_done,
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   pipeline.finish();
+  progress.finish();
   const std::vector<sim::GaitEvent> gait_events = simulator.gait_events();
   writer.write_gait(gait_events, simulator.strides(gait_events));
   writer.finish();
 
-  GenerateSummary summary;
-  summary.out = options.out;
-  summary.scene = simulator.scene().name;
-  summary.seed = simulator.scene().seed;
-  summary.duration_s = simulator.scene().duration_s;
-  summary.ground_truth_samples = gt_count;
-  for (size_t s = 0; s < sensors.size(); ++s) {
-    summary.frames.emplace_back(sensors[s].id, writer.frames_written(s));
-  }
-  for (const auto& s : scalars) summary.readings.emplace_back(s.id, s.reading_count);
-  summary.bytes = directory_bytes(options.out);
+  GenerateSummary summary = summarize(simulator, options, &writer);
+  summary.frames_reused = frames_reused;
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }

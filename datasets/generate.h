@@ -18,8 +18,12 @@ struct GenerateOptions {
   std::optional<int64_t> frames;     // frames of the fastest sensor; sets the duration
   bool noise = true;                 // false: --no-noise
   bool progress = false;             // frames, rate and ETA on stderr
+  std::string progress_label;        // prefix of the progress line (a sweep's sequence)
   int png_compression = 1;           // zlib level
   int threads = 2;                   // 1: all on one thread; 2+: frames written on a worker
+  // `out` may hold an interrupted run of the same scene: finish it (resume.h), the result
+  // byte-identical to an uninterrupted run; a complete one is left as it is.
+  bool resume = false;
 };
 
 struct GenerateSummary {
@@ -32,6 +36,8 @@ struct GenerateSummary {
   std::vector<std::pair<std::string, int64_t>> readings;  // per scalar sensor
   uintmax_t bytes = 0;
   double wall_s = 0.0;
+  bool already_complete = false;  // resume found it complete and wrote nothing
+  int64_t frames_reused = 0;      // resume: frames an interrupted run left whole, not rendered
 
   double frames_per_second() const;
   double real_time_factor() const { return wall_s > 0 ? duration_s / wall_s : 0.0; }
@@ -39,8 +45,9 @@ struct GenerateSummary {
   std::string full() const;   // what was written and where
 };
 
-// Throws sim::InputError for bad options or a scene this version cannot simulate, and
-// sim::RuntimeFailure for failures while writing.
+// Throws sim::InputError for bad options or a scene this version cannot simulate (nothing is
+// written then), and sim::RuntimeFailure for failures while writing (disk full, unwritable): the
+// frames written so far stay, no temporary file and no manifest is left, and --resume continues.
 GenerateSummary generate_dataset(sim::Scene scene, const GenerateOptions& options);
 
 }  // namespace gaitbench::datasets

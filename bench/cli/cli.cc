@@ -13,6 +13,9 @@
 #include "bench/cli/shipped_scenes.h"
 #include "datasets/dataset_info.h"
 #include "datasets/generate.h"
+#include "datasets/sweep.h"
+#include "datasets/sweep_generate.h"
+#include "datasets/sweep_info.h"
 #include "sim/core/errors.h"
 #include "sim/scene/scene_loader.h"
 #include "sim/scene/scene_writer.h"
@@ -59,9 +62,9 @@ int run_generate(const GenerateArgs& args) {
     throw sim::InputError("--format " + args.format +
                           ": only 'dir' is written by this version (webdataset is planned)");
   }
-  if (!args.shard.empty()) throw sim::InputError("--shard: not supported by this version yet");
-  if (args.resume) throw sim::InputError("--resume: not supported by this version yet");
   if (args.threads < 1) throw sim::InputError("--threads: must be >= 1");
+  const datasets::Shard shard =
+      args.shard.empty() ? datasets::Shard{} : datasets::parse_shard(args.shard);
   datasets::GenerateOptions options;
   options.out = args.out;
   options.duration_s = args.duration_s;
@@ -69,14 +72,43 @@ int run_generate(const GenerateArgs& args) {
   options.noise = !args.no_noise;
   options.progress = !args.quiet && isatty(fileno(stderr)) != 0;
   options.threads = args.threads;
-  const datasets::GenerateSummary summary =
-      datasets::generate_dataset(load_scene_args(args.scene), options);
+  options.resume = args.resume;
+
+  const auto path = resolve_scene_argument(args.scene.scene);
+  if (path && datasets::is_sweep_file(*path)) {
+    datasets::SweepOptions sweep_options;
+    sweep_options.generate = options;
+    sweep_options.shard = shard;
+    sweep_options.cli_overrides = args.scene.overrides;
+    sweep_options.cli_seed = args.scene.seed;
+    const datasets::SweepSummary summary =
+        datasets::generate_sweep(datasets::load_sweep(*path), sweep_options);
+    if (!args.quiet) std::cout << summary.brief() << "\n";
+    return 0;
+  }
+  // A single scene is a sweep of one sequence: shard 0 of N writes it, the others nothing.
+  sim::Scene scene = load_scene_args(args.scene);
+  if (shard.index != 0) {
+    if (!args.quiet) {
+      std::cout << "shard " << args.shard
+                << ": a single scene is one sequence, written by shard 0; nothing to do here\n";
+    }
+    return 0;
+  }
+  const datasets::GenerateSummary summary = datasets::generate_dataset(std::move(scene), options);
   if (!args.quiet) std::cout << summary.full();
   return 0;
 }
 
-int run_info(const std::string& dir) {
-  const datasets::DatasetInfo info = datasets::inspect_dataset(dir);
+int run_info(const std::string& dir, bool quick) {
+  datasets::InspectOptions options;
+  options.decode_images = !quick;
+  if (datasets::is_sweep_dir(dir)) {
+    const datasets::SweepInfo info = datasets::inspect_sweep(dir, options);
+    std::cout << info.report();
+    return info.all_complete() ? 0 : 1;
+  }
+  const datasets::DatasetInfo info = datasets::inspect_dataset(dir, options);
   std::cout << info.report();
   return info.complete ? 0 : 1;
 }
@@ -137,15 +169,20 @@ int dispatch(int argc, char** argv) {
 
   GenerateArgs gen;
   CLI::App* generate = app.add_subcommand("generate", "simulate a scene and write it as a dataset");
-  add_scene_args(generate, gen.scene);
-  generate->add_option("--out", gen.out, "output directory (must not exist or be empty)")
+  add_scene_args(generate, gen.scene);  // SCENE may also be a sweep file (datasets/sweep.h)
+  generate
+      ->add_option("--out", gen.out,
+                   "output directory (must not exist or be empty, unless --resume)")
       ->required();
   auto* duration = generate->add_option("--duration", gen.duration_s, "seconds to simulate");
   generate->add_option("--frames", gen.frames, "frames of the fastest sensor")->excludes(duration);
   generate->add_option("--seed", gen.scene.seed, "run seed (replaces the scene's)");
   generate->add_option("--threads", gen.threads, "worker threads (output is identical for any)");
-  generate->add_option("--shard", gen.shard, "write part I of N of a sweep")->type_name("I/N");
-  generate->add_flag("--resume", gen.resume, "finish an interrupted sequence");
+  generate->add_option("--shard", gen.shard, "write part I of N of a sweep (I from 0)")
+      ->type_name("I/N");
+  generate->add_flag("--resume", gen.resume,
+                     "finish an interrupted sequence or sweep (byte-identical to an uninterrupted "
+                     "run; complete sequences are kept)");
   generate->add_option("--format", gen.format, "dir | webdataset");
   generate->add_flag("--no-noise", gen.no_noise, "clean sensor signals (range limits still apply)");
   generate->add_flag("--quiet", gen.quiet, "no progress and no summary");
@@ -156,8 +193,11 @@ int dispatch(int argc, char** argv) {
   scene->add_option("--seed", scene_args.seed, "run seed (replaces the scene's)");
 
   std::string info_dir;
+  bool info_quick = false;
   CLI::App* info = app.add_subcommand("info", "what a dataset holds, and whether it is complete");
-  info->add_option("DIR", info_dir, "dataset directory")->required();
+  info->add_option("DIR", info_dir, "dataset directory, or a sweep's")->required();
+  info->add_flag("--quick", info_quick,
+                 "check that frame files are there and end whole, without decoding them");
 
   std::string list_what;
   CLI::App* list = app.add_subcommand("list", "list trackers, sensors, patterns or scenes");
@@ -180,7 +220,7 @@ int dispatch(int argc, char** argv) {
   if (generate->parsed()) return run_generate(gen);
   if (scene->parsed()) return run_scene(scene_args);
   if (list->parsed()) return run_list(list_what);
-  if (info->parsed()) return run_info(info_dir);
+  if (info->parsed()) return run_info(info_dir, info_quick);
   return 2;
 }
 
