@@ -167,6 +167,52 @@ GenerateSummary summarize(const sim::Simulator& simulator, const GenerateOptions
   return summary;
 }
 
+// Writes every output of the sequence in time order, then the manifest; returns how many frames
+// were salvaged from an interrupted run.
+int64_t write_sequence(sim::Simulator& simulator, DatasetWriter& writer, const ResumeState& resume,
+                       const GenerateOptions& options) {
+  int64_t total_frames = 0;
+  const std::vector<Event> events = collect_events(simulator, total_frames);
+  Progress progress(options.progress, options.progress_label, total_frames);
+  sim::MotionState state;
+  sim::ScalarReading reading;
+  // Rendering (and noise) of a frame on this thread overlaps the encoding and writing of the
+  // previous ones on the pipeline's worker.
+  FramePipeline pipeline(writer, options.threads);
+  int64_t frames_done = 0;
+  int64_t frames_reused = 0;
+  for (const Event& e : events) {
+    switch (e.kind) {
+      case Event::Kind::kGroundTruth:
+        simulator.motion_at(e.t, state);
+        writer.write_ground_truth(e.t, state);
+        break;
+      case Event::Kind::kScalarReading:
+        simulator.read_scalar(e.sensor, e.index, reading);
+        writer.write_scalar_reading(e.sensor, reading);
+        break;
+      case Event::Kind::kDepthFrame:
+        if (const std::string* row = resume.row(e.sensor, e.index, e.t)) {
+          pipeline.submit_salvaged(e.sensor, row);
+          ++frames_reused;
+        } else {
+          sim::DepthFrame& frame = pipeline.acquire();
+          simulator.render_depth_frame(e.sensor, e.index, frame);
+          pipeline.submit(e.sensor);
+        }
+        progress.update(++frames_done, frames_reused);
+        break;
+    }
+  }
+  pipeline.finish();
+  progress.finish();
+  const std::vector<sim::GaitEvent> gait_events = simulator.gait_events();
+  writer.write_gait(gait_events, simulator.strides(gait_events));
+  writer.finish();
+
+  return frames_reused;
+}
+
 }  // namespace
 
 GenerateSummary generate_dataset(sim::Scene scene, const GenerateOptions& options) {
@@ -234,44 +280,15 @@ GenerateSummary generate_dataset(sim::Scene scene, const GenerateOptions& option
     }
   }
 
-  int64_t total_frames = 0;
-  const std::vector<Event> events = collect_events(simulator, total_frames);
-  Progress progress(options.progress, options.progress_label, total_frames);
-  sim::MotionState state;
-  sim::ScalarReading reading;
-  // Rendering (and noise) of a frame on this thread overlaps the encoding and writing of the
-  // previous ones on the pipeline's worker.
-  FramePipeline pipeline(writer, options.threads);
-  int64_t frames_done = 0;
   int64_t frames_reused = 0;
-  for (const Event& e : events) {
-    switch (e.kind) {
-      case Event::Kind::kGroundTruth:
-        simulator.motion_at(e.t, state);
-        writer.write_ground_truth(e.t, state);
-        break;
-      case Event::Kind::kScalarReading:
-        simulator.read_scalar(e.sensor, e.index, reading);
-        writer.write_scalar_reading(e.sensor, reading);
-        break;
-      case Event::Kind::kDepthFrame:
-        if (const std::string* row = resume.row(e.sensor, e.index, e.t)) {
-          pipeline.submit_salvaged(e.sensor, row);
-          ++frames_reused;
-        } else {
-          sim::DepthFrame& frame = pipeline.acquire();
-          simulator.render_depth_frame(e.sensor, e.index, frame);
-          pipeline.submit(e.sensor);
-        }
-        progress.update(++frames_done, frames_reused);
-        break;
-    }
+  try {
+    frames_reused = write_sequence(simulator, writer, resume, options);
+  } catch (const sim::RuntimeFailure& e) {
+    // The frames written so far are whole and stay; no manifest claims the sequence.
+    throw sim::RuntimeFailure(std::string(e.what()) +
+                              " (no manifest written; the frames so far are kept: fix the cause "
+                              "and run again with --resume)");
   }
-  pipeline.finish();
-  progress.finish();
-  const std::vector<sim::GaitEvent> gait_events = simulator.gait_events();
-  writer.write_gait(gait_events, simulator.strides(gait_events));
-  writer.finish();
 
   GenerateSummary summary = summarize(simulator, options, &writer);
   summary.frames_reused = frames_reused;

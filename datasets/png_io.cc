@@ -51,8 +51,12 @@ void write_impl(const std::filesystem::path& path, const sim::Image<T>& image, i
     png_destroy_write_struct(&png, &info);
     file.reset();
     std::filesystem::remove(tmp);
-    throw sim::RuntimeFailure(path.string() + ": PNG write failed: " + state.message);
+    // libpng says "Write Error"; errno from the failed fwrite says why (disk full).
+    const int error = errno;
+    throw sim::RuntimeFailure(
+        path.string() + ": cannot write: " + (error != 0 ? std::strerror(error) : state.message));
   }
+  errno = 0;
   png_init_io(png, file.get());
   png_set_compression_level(png, options.compression_level);
   // The Sub filter alone: nearly all of the gain of adaptive filtering on smooth depth, faster.

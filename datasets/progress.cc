@@ -10,6 +10,10 @@ Progress::Progress(bool enabled, std::string label, int64_t total)
       total_(total),
       start_(std::chrono::steady_clock::now()) {}
 
+Progress::~Progress() {
+  if (enabled_ && last_s_ >= 0 && last_done_ >= 0) std::fprintf(stderr, "\n");
+}
+
 void Progress::update(int64_t done, int64_t reused) {
   if (!enabled_) return;
   last_done_ = done;

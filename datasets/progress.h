@@ -13,6 +13,9 @@ class Progress {
  public:
   // `label` prefixes the line (a sweep's "3/12 s01-normal-seed1"); `total` frames to go through.
   Progress(bool enabled, std::string label, int64_t total);
+  ~Progress();  // ends a line left open (an error is under way), so a message starts clean
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
   // `done` frames so far, `reused` of them salvaged from an interrupted run (not rendered: they
   // do not count toward the rate).
   void update(int64_t done, int64_t reused = 0);

@@ -68,6 +68,49 @@ TEST(DatasetInfoTest, DamageIsReportedNotCrashedOn) {
   EXPECT_TRUE(mentions(info, "gt/joints.csv:3:")) << info.report();
 }
 
+// An edit that keeps the CSV's shape (one digit changed) is found by the manifest's checksums.
+TEST(DatasetInfoTest, AnEditThatKeepsTheShapeIsFoundByTheChecksums) {
+  gaitbench::testing::TestDir dir;
+  const fs::path seq = make_dataset(dir);
+  const auto manifest = [&] {
+    std::ifstream in(seq / "manifest.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }();
+  EXPECT_NE(manifest.find("\"gt/joints.csv\": \"crc32:"), std::string::npos) << manifest;
+  EXPECT_EQ(manifest.find(".png\": \"crc32"), std::string::npos);  // PNGs check themselves
+  std::fstream csv(seq / "sensors/kinect_feet/frames.csv", std::ios::in | std::ios::out);
+  std::string header;
+  std::getline(csv, header);
+  const auto row = csv.tellg();
+  std::string line;
+  std::getline(csv, line);
+  const size_t digit =
+      line.find_last_of("0123456789", line.find(",", line.find("depth/") + 17) + 4);
+  csv.seekp(row + static_cast<std::streamoff>(digit));
+  csv.put(line[digit] == '9' ? '8' : static_cast<char>(line[digit] + 1));
+  csv.close();
+  const DatasetInfo info = inspect_dataset(seq);
+  EXPECT_FALSE(info.complete);
+  EXPECT_TRUE(mentions(info, "sensors/kinect_feet/frames.csv: edited or damaged")) << info.report();
+  EXPECT_EQ(info.problems.size(), 1u) << info.report();
+}
+
+TEST(DatasetInfoTest, QuickInspectionFindsMissingAndTruncatedFrames) {
+  gaitbench::testing::TestDir dir;
+  const fs::path seq = make_dataset(dir);
+  const fs::path labels = seq / "sensors/kinect_feet/labels";
+  fs::resize_file(labels / "000003.png", fs::file_size(labels / "000003.png") - 20);
+  fs::remove(labels / "000000.png");
+  InspectOptions quick;
+  quick.decode_images = false;
+  const DatasetInfo info = inspect_dataset(seq, quick);
+  EXPECT_FALSE(info.complete);
+  EXPECT_TRUE(mentions(info, "labels/000000.png: missing")) << info.report();
+  EXPECT_TRUE(mentions(info, "labels/000003.png: damaged PNG")) << info.report();
+}
+
 TEST(DatasetInfoTest, AnUnfinishedSequenceIsNotComplete) {
   gaitbench::testing::TestDir dir;
   const fs::path seq = make_dataset(dir);

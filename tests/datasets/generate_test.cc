@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "datasets/png_io.h"
+#include "same_files.h"
 #include "sim/body/skeleton.h"
 #include "sim/core/errors.h"
 #include "sim/scene/scene_loader.h"
@@ -18,31 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::map<std::string, std::string> tree(const fs::path& root) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(root)) {
-    if (e.is_regular_file()) files[fs::relative(e.path(), root).string()] = slurp(e.path());
-  }
-  return files;
-}
-
-// Both directories hold the same files with the same bytes.
-void expect_same_files(const fs::path& first, const fs::path& second) {
-  const auto a = tree(first);
-  const auto b = tree(second);
-  ASSERT_EQ(a.size(), b.size());
-  for (const auto& [name, bytes] : a) {
-    ASSERT_TRUE(b.count(name)) << name;
-    EXPECT_TRUE(b.at(name) == bytes) << name << " differs";
-  }
-}
+using gaitbench::testing::expect_same_files;
+using gaitbench::testing::slurp;
 
 size_t line_count(const std::string& text) {
   return static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
