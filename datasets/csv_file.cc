@@ -64,6 +64,12 @@ void CsvFile::end_row() {
   row_started_ = false;
 }
 
+void CsvFile::flush() {
+  if (std::fflush(file_.get()) != 0) {
+    throw sim::RuntimeFailure(path_.string() + ": cannot write: " + std::strerror(errno));
+  }
+}
+
 void CsvFile::close() { close_and_rename(std::move(file_), tmp_, path_); }
 
 }  // namespace gaitbench::datasets

@@ -24,6 +24,8 @@ class CsvFile {
   CsvFile& number(double value, int decimals);  // fixed point; NaN writes an empty cell
   CsvFile& integer(int64_t value);
   void end_row();
+  // Hands the rows so far to the kernel, so a killed process leaves them in the temporary.
+  void flush();
 
   // Flushes, closes and renames into place. Throws sim::RuntimeFailure on any write error.
   void close();

@@ -228,6 +228,7 @@ void DatasetWriter::write_depth_frame(size_t sensor, const sim::DepthFrame& fram
   }
   for (const bool v : frame.visible) csv.integer(v ? 1 : 0);
   csv.end_row();
+  csv.flush();  // after the images: a row on disk means its frame is whole (resume.h)
   ++out.frame_count;
 }
 

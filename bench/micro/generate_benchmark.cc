@@ -1,5 +1,6 @@
 // End-to-end generation of the reference Kinect scene (640x480, GT, PNG to disk): frames per
-// second and the real-time factor against the DESIGN.md budget of 10x real time on 2 cores.
+// second and the real-time factor against the DESIGN.md budget of 10x real time on 2 cores, with
+// the frame pipeline's worker and without.
 
 #include <benchmark/benchmark.h>
 
@@ -29,6 +30,7 @@ void BM_GenerateRollatorKinectFeet(benchmark::State& state) {
     gaitbench::datasets::GenerateOptions options;
     options.out = out;
     options.frames = state.range(0);
+    options.threads = static_cast<int>(state.range(1));
     const auto summary = gaitbench::datasets::generate_dataset(scene, options);
     frames += summary.frames[0].second;
     simulated_s += summary.duration_s;
@@ -42,6 +44,12 @@ void BM_GenerateRollatorKinectFeet(benchmark::State& state) {
   state.counters["real_time_factor"] = simulated_s / wall_s;
   fs::remove_all(root);
 }
-BENCHMARK(BM_GenerateRollatorKinectFeet)->Arg(60)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Args: frames, threads (1: everything on one thread; 2: encoding and writing on a worker).
+BENCHMARK(BM_GenerateRollatorKinectFeet)
+    ->ArgNames({"frames", "threads"})
+    ->Args({60, 1})
+    ->Args({60, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace

@@ -1,0 +1,285 @@
+// `gaitbench generate` at scale, through the real program: kill -9 and --resume, progress on a
+// terminal only, a full disk and a read-only directory, and sharded sweeps.
+
+#include <gtest/gtest.h>
+#include <pty.h>
+#include <signal.h>
+#include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../../datasets/same_files.h"
+#include "../../datasets/test_dir.h"
+
+namespace gaitbench::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using gaitbench::testing::expect_same_files;
+using gaitbench::testing::slurp;
+using gaitbench::testing::TestDir;
+
+struct Result {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+Result run(const TestDir& dir, const std::string& args) {
+  const std::string command = std::string(GAITBENCH_BINARY) + " " + args + " >" +
+                              (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
+  const int status = std::system(command.c_str());
+  Result r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(dir / "stdout");
+  r.err = slurp(dir / "stderr");
+  return r;
+}
+
+// Starts gaitbench with `args` (stdout and stderr to /dev/null) and returns its pid.
+pid_t start(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(GAITBENCH_BINARY));
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(GAITBENCH_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Runs gaitbench with stdin, stdout and stderr on a pseudo-terminal; returns all it printed.
+std::string run_on_a_terminal(const std::vector<std::string>& args, int& exit_code) {
+  int master = -1;
+  const pid_t pid = forkpty(&master, nullptr, nullptr, nullptr);
+  if (pid == 0) {
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(GAITBENCH_BINARY));
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(GAITBENCH_BINARY, argv.data());
+    _exit(127);
+  }
+  std::string output;
+  char buffer[4096];
+  while (true) {
+    const ssize_t n = read(master, buffer, sizeof(buffer));
+    if (n <= 0) break;  // EIO once the child has closed the terminal
+    output.append(buffer, static_cast<size_t>(n));
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  close(master);
+  exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return output;
+}
+
+std::vector<fs::path> temporaries(const fs::path& dir) {
+  std::vector<fs::path> found;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.path().filename().string().front() == '.') found.push_back(e.path());
+  }
+  return found;
+}
+
+// kill -9 at two points of a run; each time no manifest claims the sequence, and --resume makes
+// the bytes of an uninterrupted run.
+TEST(GenerateCliTest, KilledRunLeavesNoManifestAndResumeIsByteIdentical) {
+  TestDir dir;
+  const std::string frames = "45";
+  Result r = run(dir, "generate rollator_kinect_feet --quiet --frames " + frames + " --out " +
+                          (dir / "whole").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> delivered;  // frame files (the Kinect drops some frames)
+  for (const auto& e : fs::directory_iterator(dir / "whole/sensors/kinect_feet/depth")) {
+    delivered.push_back(e.path().filename().string());
+  }
+  std::sort(delivered.begin(), delivered.end());
+  ASSERT_GT(delivered.size(), 30u);
+  for (const std::string& kill_after : {delivered[4], delivered[30]}) {
+    const fs::path out = dir / ("killed_" + kill_after.substr(0, 6));
+    const pid_t pid = start({"generate", "rollator_kinect_feet", "--quiet", "--frames", frames,
+                             "--out", out.string()});
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    bool seen = false;
+    while (!(seen = fs::exists(out / "sensors/kinect_feet/depth" / kill_after)) &&
+           std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(seen);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+    EXPECT_FALSE(fs::exists(out / "manifest.json"));
+    r = run(dir, "info " + out.string());
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.out.find("NOT complete"), std::string::npos) << r.out;
+
+    // Without --resume the directory is refused, and kept.
+    r = run(dir, "generate rollator_kinect_feet --quiet --frames " + frames + " --out " +
+                     out.string());
+    EXPECT_EQ(r.exit_code, 2);
+    r = run(dir, "generate rollator_kinect_feet --frames " + frames + " --threads 1 --resume --out " +
+                     out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("reused from the interrupted run"), std::string::npos) << r.out;
+    expect_same_files(dir / "whole", out);
+    EXPECT_TRUE(temporaries(out).empty());
+    EXPECT_EQ(run(dir, "info " + out.string()).exit_code, 0);
+  }
+}
+
+TEST(GenerateCliTest, ProgressOnATerminalOnlyAndNotWithQuiet) {
+  TestDir dir;
+  int code = -1;
+  std::string shown = run_on_a_terminal(
+      {"generate", "rollator_kinect_feet", "--frames", "12", "--out", (dir / "a").string()}, code);
+  ASSERT_EQ(code, 0) << shown;
+  // The Kinect drops a frame now and then: the total is the frames delivered.
+  EXPECT_NE(shown.find(" frames  "), std::string::npos) << shown;
+  EXPECT_NE(shown.find(" frames/s  ETA "), std::string::npos) << shown;
+  EXPECT_NE(shown.find('\r'), std::string::npos) << shown;  // one line rewritten in place
+  const auto last = shown.rfind(" frames/s");
+  const auto slash = shown.rfind('/', shown.rfind(" frames ", last));
+  ASSERT_NE(slash, std::string::npos);
+  const auto begin = shown.rfind('\r', slash) + 1;
+  const std::string done = shown.substr(begin, slash - begin);
+  const std::string total = shown.substr(slash + 1, shown.find(' ', slash) - slash - 1);
+  EXPECT_EQ(done, total) << shown;  // the last line says all frames are done
+
+  shown = run_on_a_terminal({"generate", "rollator_kinect_feet", "--frames", "12", "--quiet",
+                             "--out", (dir / "b").string()},
+                            code);
+  ASSERT_EQ(code, 0) << shown;
+  EXPECT_EQ(shown.find("frames/s"), std::string::npos) << shown;
+  EXPECT_TRUE(shown.empty()) << shown;  // --quiet: no progress and no summary
+
+  // stderr to a file: no progress, whatever the rest.
+  const Result r =
+      run(dir, "generate rollator_kinect_feet --frames 12 --out " + (dir / "c").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("frames/s"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+}
+
+// A tmpfs of its own, unmounted at the end; skips the test when this environment cannot mount.
+class Mount {
+ public:
+  Mount(const fs::path& where, const std::string& options) : where_(where) {
+    fs::create_directories(where);
+    mounted_ = mount("tmpfs", where.c_str(), "tmpfs", 0, options.c_str()) == 0;
+    if (!mounted_) error_ = std::strerror(errno);
+  }
+  ~Mount() {
+    if (mounted_) umount2(where_.c_str(), MNT_DETACH);
+  }
+  bool mounted() const { return mounted_; }
+  const std::string& error() const { return error_; }
+  bool remount(const std::string& options) {
+    return mount("tmpfs", where_.c_str(), "tmpfs", MS_REMOUNT, options.c_str()) == 0;
+  }
+
+ private:
+  fs::path where_;
+  bool mounted_ = false;
+  std::string error_;
+};
+
+TEST(GenerateCliTest, AFullDiskIsExitOneWithNoManifestAndResumeFinishesAfterwards) {
+  TestDir dir;
+  Mount disk(dir / "disk", "size=1m");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a 1 MiB tmpfs here: " << disk.error();
+  const fs::path out = dir / "disk/seq";
+  Result r = run(dir, "generate rollator_kinect_feet --frames 30 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "manifest.json"));
+  EXPECT_TRUE(temporaries(out).empty());  // nothing half-written left lying
+  EXPECT_EQ(run(dir, "info " + out.string()).exit_code, 1);
+
+  // Room again: --resume finishes it, the same bytes as a run that never ran out.
+  ASSERT_TRUE(disk.remount("size=64m"));
+  r = run(dir, "generate rollator_kinect_feet --frames 30 --resume --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run(dir, "generate rollator_kinect_feet --quiet --frames 30 --out " +
+                   (dir / "whole").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_files(dir / "whole", out);
+}
+
+TEST(GenerateCliTest, AReadOnlyDirectoryIsExitOneAndSaysWhy) {
+  TestDir dir;
+  Mount disk(dir / "ro", "ro,size=1m");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a read-only tmpfs here: " << disk.error();
+  Result r = run(dir, "generate rollator_kinect_feet --frames 2 --out " + (dir / "ro/seq").string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("Read-only file system"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "ro/seq"));
+  // A sweep into it: the same, and no index written.
+  std::ofstream(dir / "s.yaml") << "base: " << GAITBENCH_SOURCE_DIR
+                                << "/scenes/rollator_kinect_feet.yaml\nseeds: 2\n";
+  r = run(dir, "generate " + (dir / "s.yaml").string() + " --frames 2 --out " +
+                   (dir / "ro/sweep").string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("Read-only file system"), std::string::npos) << r.err;
+}
+
+// Two machines of an array job, each with its own --shard, make one dataset; info sees it whole.
+TEST(GenerateCliTest, ShardsOfASweepMakeOneDataset) {
+  TestDir dir;
+  std::ofstream(dir / "s.yaml") << "base: " << GAITBENCH_SOURCE_DIR
+                                << "/scenes/rollator_kinect_feet.yaml\n"
+                                   "subjects:\n  - {id: a, height_m: 1.6}\n  - {id: b}\n"
+                                   "  - {id: c, height_m: 1.9}\n"
+                                   "vary: {motion.speed_mps: [0.6, 0.9]}\n";
+  const std::string sweep = (dir / "s.yaml").string();
+  const std::string out = (dir / "out").string();
+  Result r = run(dir, "generate " + sweep + " --frames 2 --shard 1/2 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("3 of 6 sequences in this shard"), std::string::npos) << r.out;
+  r = run(dir, "info " + out);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("not generated"), std::string::npos) << r.out;
+  r = run(dir, "generate " + sweep + " --frames 2 --shard 0/2 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run(dir, "info " + out);
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("sweep of 6 sequences, 6 complete"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("split train: "), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "out/a-0.6/manifest.json"));
+  // A shard run with other options is refused, with exit 2 and nothing changed.
+  r = run(dir, "generate " + sweep + " --frames 3 --shard 0/2 --out " + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("index.json"), std::string::npos) << r.err;
+  // A single scene is a sweep of one: shards other than 0 write nothing.
+  r = run(dir, "generate rollator_kinect_feet --frames 2 --shard 3/4 --out " +
+                   (dir / "single").string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "single"));
+  r = run(dir, "generate rollator_kinect_feet --frames 2 --shard 4/4 --out " +
+                   (dir / "single").string());
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace gaitbench::bench
