@@ -90,6 +90,13 @@ SequenceState sequence_state(const fs::path& dir, const std::string& scene_yaml)
   }
   if (fs::is_empty(dir, ec)) return SequenceState::kAbsent;
   if (!fs::exists(dir / kSceneFile, ec)) {
+    // Killed before scene.yaml was renamed into place: only directories and temporaries.
+    bool only_ours = true;
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
+         it.increment(ec)) {
+      if (!it->is_directory(ec) && !is_temporary(it->path())) only_ours = false;
+    }
+    if (only_ours && !ec) return SequenceState::kPartial;
     throw sim::InputError(dir.string() +
                           ": holds files but no scene.yaml, so it is not a gaitbench sequence "
                           "that --resume could finish; choose another --out");

@@ -26,7 +26,8 @@ enum class SequenceState {
 };
 
 // What `dir` holds with respect to the resolved scene `scene_yaml`. Throws sim::InputError when
-// `dir` holds something else: files but no scene.yaml, or a scene.yaml of another scene (other
+// `dir` holds something else: files but no scene.yaml (directories and temporaries alone are a
+// run killed before it wrote scene.yaml: partial), or a scene.yaml of another scene (other
 // keys, seed, duration or --no-noise), which resuming would mix into one sequence.
 SequenceState sequence_state(const std::filesystem::path& dir, const std::string& scene_yaml);
 

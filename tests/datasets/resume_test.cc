@@ -140,11 +140,16 @@ TEST(ResumeTest, RefusesAnotherSceneOrSomethingElse) {
   EXPECT_EQ(slurp(dir / "notseq/other.txt"), "not a sequence");
 }
 
-TEST(ResumeTest, ResumeOfNothingIsAFreshRun) {
+TEST(ResumeTest, ResumeOfNothingOrOfARunKilledAtOnceIsAFreshRun) {
   TestDir dir;
   generate(dir / "a", 3);
   generate(dir / "b", 3, 2, true);
   expect_same_files(dir / "a", dir / "b");
+  // Killed before scene.yaml was renamed into place: a directory and a temporary.
+  fs::create_directories(dir / "c/gt");
+  std::ofstream(dir / "c/.scene.yaml.tmp") << "name: half";
+  generate(dir / "c", 3, 2, true);
+  expect_same_files(dir / "a", dir / "c");
 }
 
 TEST(ResumeTest, PngLooksWholeCatchesTruncation) {

@@ -11,8 +11,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -114,8 +114,8 @@ TEST(GenerateCliTest, KilledRunLeavesNoManifestAndResumeIsByteIdentical) {
   ASSERT_GT(delivered.size(), 30u);
   for (const std::string& kill_after : {delivered[4], delivered[30]}) {
     const fs::path out = dir / ("killed_" + kill_after.substr(0, 6));
-    const pid_t pid = start({"generate", "rollator_kinect_feet", "--quiet", "--frames", frames,
-                             "--out", out.string()});
+    const pid_t pid = start(
+        {"generate", "rollator_kinect_feet", "--quiet", "--frames", frames, "--out", out.string()});
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     bool seen = false;
     while (!(seen = fs::exists(out / "sensors/kinect_feet/depth" / kill_after)) &&
@@ -133,11 +133,11 @@ TEST(GenerateCliTest, KilledRunLeavesNoManifestAndResumeIsByteIdentical) {
     EXPECT_NE(r.out.find("NOT complete"), std::string::npos) << r.out;
 
     // Without --resume the directory is refused, and kept.
-    r = run(dir, "generate rollator_kinect_feet --quiet --frames " + frames + " --out " +
-                     out.string());
+    r = run(dir,
+            "generate rollator_kinect_feet --quiet --frames " + frames + " --out " + out.string());
     EXPECT_EQ(r.exit_code, 2);
-    r = run(dir, "generate rollator_kinect_feet --frames " + frames + " --threads 1 --resume --out " +
-                     out.string());
+    r = run(dir, "generate rollator_kinect_feet --frames " + frames +
+                     " --threads 1 --resume --out " + out.string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("reused from the interrupted run"), std::string::npos) << r.out;
     expect_same_files(dir / "whole", out);
@@ -220,8 +220,8 @@ TEST(GenerateCliTest, AFullDiskIsExitOneWithNoManifestAndResumeFinishesAfterward
   ASSERT_TRUE(disk.remount("size=64m"));
   r = run(dir, "generate rollator_kinect_feet --frames 30 --resume --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run(dir, "generate rollator_kinect_feet --quiet --frames 30 --out " +
-                   (dir / "whole").string());
+  r = run(dir,
+          "generate rollator_kinect_feet --quiet --frames 30 --out " + (dir / "whole").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_same_files(dir / "whole", out);
 }
@@ -230,7 +230,8 @@ TEST(GenerateCliTest, AReadOnlyDirectoryIsExitOneAndSaysWhy) {
   TestDir dir;
   Mount disk(dir / "ro", "ro,size=1m");
   if (!disk.mounted()) GTEST_SKIP() << "cannot mount a read-only tmpfs here: " << disk.error();
-  Result r = run(dir, "generate rollator_kinect_feet --frames 2 --out " + (dir / "ro/seq").string());
+  Result r =
+      run(dir, "generate rollator_kinect_feet --frames 2 --out " + (dir / "ro/seq").string());
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("Read-only file system"), std::string::npos) << r.err;
