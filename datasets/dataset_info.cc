@@ -141,6 +141,10 @@ DatasetInfo inspect_dataset(const fs::path& dir, const InspectOptions& options) 
     const bool amplitude = fs::is_directory(sensor / "amplitude", ec);
     if (frames) {
       for (const auto& row : rows) {
+        if (row.size() < 3 || row[2].empty()) {
+          info.problems.push_back(prefix + kFramesFile + ": a row without a file name");
+          continue;
+        }
         const fs::path file = row[2];
         std::vector<fs::path> images = {file, fs::path("labels") / file.filename()};
         if (amplitude) images.push_back(fs::path("amplitude") / file.filename());
@@ -167,7 +171,9 @@ DatasetInfo inspect_dataset(const fs::path& dir, const InspectOptions& options) 
         }
       }
     }
-    if (info.has_manifest && manifest.contains("frames") && manifest["frames"].contains(id) &&
+    if (info.has_manifest && manifest.is_object() && manifest.contains("frames") &&
+        manifest["frames"].is_object() && manifest["frames"].contains(id) &&
+        manifest["frames"][id].is_number_integer() &&
         manifest["frames"][id].get<int64_t>() != summary.frames) {
       info.problems.push_back(prefix + ": " + std::to_string(summary.frames) +
                               " frames listed, the manifest says " +
@@ -175,7 +181,8 @@ DatasetInfo inspect_dataset(const fs::path& dir, const InspectOptions& options) 
     }
     info.sensors.push_back(std::move(summary));
   }
-  info.complete = info.has_manifest && manifest.value("complete", false) && info.problems.empty();
+  info.complete = info.has_manifest && manifest.is_object() && manifest.contains("complete") &&
+                  manifest["complete"] == true && info.problems.empty();
   return info;
 }
 

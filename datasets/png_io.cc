@@ -48,11 +48,11 @@ void write_impl(const std::filesystem::path& path, const sim::Image<T>& image, i
   // NOLINTNEXTLINE(cert-err52-cpp): libpng's error contract is setjmp/longjmp. No local object
   // with a destructor is changed between setjmp and a longjmp (that would be undefined).
   if (setjmp(png_jmpbuf(png))) {
+    // libpng says "Write Error"; errno from the failed fwrite says why (disk full).
+    const int error = errno;
     png_destroy_write_struct(&png, &info);
     file.reset();
     std::filesystem::remove(tmp);
-    // libpng says "Write Error"; errno from the failed fwrite says why (disk full).
-    const int error = errno;
     throw sim::RuntimeFailure(
         path.string() + ": cannot write: " + (error != 0 ? std::strerror(error) : state.message));
   }

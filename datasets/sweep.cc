@@ -31,7 +31,7 @@ class SweepReader {
                          const std::string& problem) const {
     throw sim::SceneError(where(node), key, problem);
   }
-  // The key's own node (for its position): yaml-cpp keeps marks on iterator keys.
+  // A value as YAML flow text, the form --set takes ("0.8", "[0.5, 0, 0.8]").
   static std::string flow(const YAML::Node& value) {
     if (value.IsScalar()) return value.Scalar();
     YAML::Emitter out;
@@ -107,7 +107,9 @@ Shard parse_shard(const std::string& text) {
   return shard;
 }
 
-Sweep load_sweep(const fs::path& path) {
+namespace {
+
+Sweep read_sweep(const fs::path& path) {
   const SweepReader r(path);
   YAML::Node root;
   try {
@@ -336,6 +338,20 @@ Sweep load_sweep(const fs::path& path) {
   }
   for (SweepVariation& v : sweep.variations) v.split = split_of.at(v.subject);
   return sweep;
+}
+
+}  // namespace
+
+Sweep load_sweep(const fs::path& path) {
+  try {
+    return read_sweep(path);
+  } catch (const YAML::Exception& e) {
+    // A value of the wrong kind where read_sweep converts one (a list for a split's name).
+    throw sim::SceneError(e.mark.is_null() ? path.string()
+                                           : path.string() + ":" + std::to_string(e.mark.line + 1) +
+                                                 ":" + std::to_string(e.mark.column + 1),
+                          "", e.msg);
+  }
 }
 
 sim::Scene load_variation(const Sweep& sweep, const SweepVariation& variation,

@@ -36,10 +36,16 @@ SweepInfo inspect_sweep(const fs::path& dir, const InspectOptions& options) {
   std::map<std::string, std::string> split_of_subject;
   for (const auto& entry : index["sequences"]) {
     SweepSequenceInfo s;
-    s.id = entry.value("id", "");
-    s.subject = entry.value("subject", "");
-    s.split = entry.value("split", "");
+    const auto text = [&entry](const char* key) {
+      return entry.is_object() && entry.contains(key) && entry[key].is_string()
+                 ? entry[key].get<std::string>()
+                 : std::string();
+    };
+    s.id = text("id");
+    s.subject = text("subject");
+    s.split = text("split");
     if (s.id.empty() || s.id.find('/') != std::string::npos || s.id.front() == '.') {
+      // Never a path out of the sweep's directory.
       info.problems.push_back(std::string(kSweepIndexFile) + ": a sequence with a bad id '" + s.id +
                               "'");
       continue;

@@ -169,7 +169,9 @@ int dispatch(int argc, char** argv) {
 
   GenerateArgs gen;
   CLI::App* generate = app.add_subcommand("generate", "simulate a scene and write it as a dataset");
-  add_scene_args(generate, gen.scene);  // SCENE may also be a sweep file (datasets/sweep.h)
+  add_scene_args(generate, gen.scene);
+  generate->get_option("SCENE")->description(
+      "scene file, the name of a shipped scene, or a sweep file (datasets/sweep.h)");
   generate
       ->add_option("--out", gen.out,
                    "output directory (must not exist or be empty, unless --resume)")

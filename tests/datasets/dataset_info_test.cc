@@ -111,6 +111,21 @@ TEST(DatasetInfoTest, QuickInspectionFindsMissingAndTruncatedFrames) {
   EXPECT_TRUE(mentions(info, "labels/000003.png: damaged PNG")) << info.report();
 }
 
+// Files edited into shapes the writer never makes are reported, not crashed on.
+TEST(DatasetInfoTest, NonsenseInTheManifestOrTheFrameListIsReported) {
+  gaitbench::testing::TestDir dir;
+  const fs::path seq = make_dataset(dir);
+  std::ofstream(seq / "manifest.json") << R"({"scene": 7, "frames": {"kinect_feet": "many"},
+                                              "checksums": [1], "complete": "yes"})";
+  std::ofstream(seq / "sensors/kinect_feet/frames.csv") << "frame\n0\n1\n";
+  const DatasetInfo info = inspect_dataset(seq);
+  EXPECT_FALSE(info.complete);
+  EXPECT_TRUE(mentions(info, "manifest.json: unreadable")) << info.report();
+  EXPECT_TRUE(mentions(info, "a row without a file name")) << info.report();
+  std::ofstream(seq / "manifest.json") << "[]";
+  EXPECT_FALSE(inspect_dataset(seq).complete);
+}
+
 TEST(DatasetInfoTest, AnUnfinishedSequenceIsNotComplete) {
   gaitbench::testing::TestDir dir;
   const fs::path seq = make_dataset(dir);
