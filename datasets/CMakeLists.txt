@@ -1,9 +1,12 @@
 # gaitbench_datasets: the on-disk dataset format, its writer, reader and exporters, and generation.
 add_library(gaitbench_datasets
-  checksums.cc csv_file.cc dataset_info.cc dataset_writer.cc file_util.cc frame_pipeline.cc
-  generate.cc png_io.cc progress.cc resume.cc sweep.cc sweep_generate.cc sweep_info.cc)
+  csv_file.cc dataset_info.cc dataset_writer.cc file_util.cc frame_pipeline.cc generate.cc png_io.cc)
 add_library(gaitbench::datasets ALIAS gaitbench_datasets)
 target_link_libraries(gaitbench_datasets
   PUBLIC gaitbench_sim
-  PRIVATE PNG::PNG ZLIB::ZLIB yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE PNG::PNG nlohmann_json::nlohmann_json Threads::Threads)
 gaitbench_set_warnings(gaitbench_datasets)
+# Sweeps, shards, resume, checksums and progress (issue 5), kept apart so merges stay simple.
+target_sources(gaitbench_datasets PRIVATE
+  checksums.cc progress.cc resume.cc sweep.cc sweep_generate.cc sweep_info.cc)
+target_link_libraries(gaitbench_datasets PRIVATE ZLIB::ZLIB yaml-cpp)

@@ -1,4 +1,4 @@
 gaitbench_add_test(datasets_test
-  SOURCES png_io_test.cc csv_file_test.cc dataset_info_test.cc generate_test.cc resume_test.cc
-          sweep_test.cc
+  SOURCES png_io_test.cc csv_file_test.cc dataset_info_test.cc generate_test.cc
   LIBS gaitbench_datasets nlohmann_json::nlohmann_json)
+target_sources(datasets_test PRIVATE resume_test.cc sweep_test.cc)
