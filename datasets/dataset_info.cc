@@ -5,8 +5,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "datasets/checksums.h"
 #include "datasets/dataset_format.h"
 #include "datasets/png_io.h"
+#include "datasets/resume.h"
 #include "sim/core/errors.h"
 
 namespace gaitbench::datasets {
@@ -110,6 +112,25 @@ DatasetInfo inspect_dataset(const fs::path& dir, const InspectOptions& options) 
     info.problems.push_back("manifest.json: missing; the sequence did not finish");
   }
 
+  // Small files against the manifest's checksums: an edit that keeps a CSV's shape shows here.
+  if (manifest.is_object() && manifest.contains("checksums") && manifest["checksums"].is_object()) {
+    for (const auto& [file, sum] : manifest["checksums"].items()) {
+      const fs::path path = dir / file;
+      if (!fs::exists(path, ec)) {
+        info.problems.push_back(file + ": missing");
+        continue;
+      }
+      try {
+        if (!sum.is_string() || file_checksum(path) != sum.get<std::string>()) {
+          info.problems.push_back(file +
+                                  ": edited or damaged (its checksum is not the manifest's)");
+        }
+      } catch (const sim::RuntimeFailure& e) {
+        info.problems.push_back(file + ": unreadable: " + e.what());
+      }
+    }
+  }
+
   const auto joints = check_csv(dir / kJointsFile, kJointsFile, info.problems);
   if (info.has_manifest && static_cast<int64_t>(joints.size()) != info.ground_truth_samples) {
     info.problems.push_back(std::string(kJointsFile) + ": " + std::to_string(joints.size()) +
@@ -140,27 +161,39 @@ DatasetInfo inspect_dataset(const fs::path& dir, const InspectOptions& options) 
     } catch (const std::exception&) {
       info.problems.push_back(prefix + kIntrinsicsFile + ": missing or unreadable");
     }
-    const bool frames = fs::exists(sensor / kFramesFile, ec);
+    const bool frames =
+        fs::exists(sensor / kFramesFile, ec) || fs::is_directory(sensor / "depth", ec);
     const auto rows = check_csv(sensor / (frames ? kFramesFile : kReadingsFile),
                                 prefix + (frames ? kFramesFile : kReadingsFile), info.problems);
     summary.frames = static_cast<int64_t>(rows.size());
+    const bool amplitude = fs::is_directory(sensor / "amplitude", ec);
     if (frames && summary.type == "rgb_camera") {
       check_rgb_sensor(sensor, prefix, rows, options, info.problems);
     } else if (frames) {
       for (const auto& row : rows) {
+        if (row.size() < 3 || row[2].empty()) {
+          info.problems.push_back(prefix + kFramesFile + ": a row without a file name");
+          continue;
+        }
         const fs::path file = row[2];
-        const fs::path label_file = fs::path("labels") / file.filename();
-        for (const fs::path& f : {file, label_file}) {
+        std::vector<fs::path> images = {file, fs::path("labels") / file.filename()};
+        if (amplitude) images.push_back(fs::path("amplitude") / file.filename());
+        for (const fs::path& f : images) {
           if (!fs::exists(sensor / f, ec)) {
             info.problems.push_back(prefix + f.string() + ": missing");
             continue;
           }
-          if (!options.decode_images) continue;
+          if (!options.decode_images) {
+            if (!png_looks_whole(sensor / f)) {
+              info.problems.push_back(prefix + f.string() + ": damaged PNG (truncated)");
+            }
+            continue;
+          }
           try {
-            if (f == file) {
-              read_png(sensor / f, depth);
-            } else {
+            if (f.begin()->string() == "labels") {
               read_png(sensor / f, labels);
+            } else {
+              read_png(sensor / f, depth);
             }
           } catch (const sim::InputError&) {
             info.problems.push_back(prefix + f.string() + ": damaged PNG");
@@ -168,7 +201,9 @@ DatasetInfo inspect_dataset(const fs::path& dir, const InspectOptions& options) 
         }
       }
     }
-    if (info.has_manifest && manifest.contains("frames") && manifest["frames"].contains(id) &&
+    if (info.has_manifest && manifest.is_object() && manifest.contains("frames") &&
+        manifest["frames"].is_object() && manifest["frames"].contains(id) &&
+        manifest["frames"][id].is_number_integer() &&
         manifest["frames"][id].get<int64_t>() != summary.frames) {
       info.problems.push_back(prefix + ": " + std::to_string(summary.frames) +
                               " frames listed, the manifest says " +
@@ -176,7 +211,8 @@ DatasetInfo inspect_dataset(const fs::path& dir, const InspectOptions& options) 
     }
     info.sensors.push_back(std::move(summary));
   }
-  info.complete = info.has_manifest && manifest.value("complete", false) && info.problems.empty();
+  info.complete = info.has_manifest && manifest.is_object() && manifest.contains("complete") &&
+                  manifest["complete"] == true && info.problems.empty();
   return info;
 }
 

@@ -19,12 +19,14 @@ namespace gaitbench::datasets {
 
 struct DatasetWriterOptions {
   PngWriteOptions png;
+  bool resume = false;  // the directory may hold an interrupted run of the same scene (resume.h):
+                        // accepted, and every file is written anew or salvaged
 };
 
 class DatasetWriter {
  public:
-  // Refuses (sim::InputError) a directory that already holds a dataset or other files; creates it
-  // and writes scene.yaml (`scene_yaml`, the resolved scene).
+  // Refuses (sim::InputError) a directory that already holds a dataset or, unless options.resume,
+  // other files; creates it and writes scene.yaml (`scene_yaml`, the resolved scene).
   DatasetWriter(std::filesystem::path dir, const sim::Simulator& simulator,
                 const std::string& scene_yaml, const DatasetWriterOptions& options = {});
   ~DatasetWriter();
@@ -45,7 +47,10 @@ class DatasetWriter {
     return rgb_.at(sensor)->wants_preview(index);
   }
   int64_t rgb_frames_written(size_t sensor) const { return rgb_.at(sensor)->frame_count(); }
-  // Closes every file and writes the manifest. Throws sim::RuntimeFailure on any write error.
+  // A frame an interrupted run left whole (resume): its frames.csv row as it was written.
+  void write_salvaged_frame(size_t sensor, const std::string& row);
+  // Closes every file and writes the manifest, with checksums of the small files (checksums.h).
+  // Throws sim::RuntimeFailure on any write error.
   void finish();
 
   const std::filesystem::path& dir() const { return dir_; }
