@@ -31,9 +31,17 @@ endif()
 # which keeps configure and link times down.
 find_package(PCL 1.12 REQUIRED COMPONENTS common io)
 
+# libarchive: the tar shards of the WebDataset export.
+find_package(LibArchive 3.4 REQUIRED)
+
 if(GAITBENCH_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # libfreenect's sync wrapper and the fakenect replayer (libfreenect-dev, libfreenect-bin): the
+  # fakenect export is replayed through a real libfreenect program.
+  find_library(GAITBENCH_FREENECT_SYNC freenect_sync REQUIRED)
+  find_path(GAITBENCH_FREENECT_INCLUDE libfreenect_sync.h PATH_SUFFIXES libfreenect REQUIRED)
+  find_program(GAITBENCH_FAKENECT fakenect REQUIRED)
 endif()
 if(GAITBENCH_BENCH)
   find_package(benchmark REQUIRED)

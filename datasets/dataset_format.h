@@ -2,6 +2,7 @@
 // Names and version of the on-disk dataset (CONTRACTS.md, "Dataset directory"), in one place for
 // the writer, the reader and the exporters.
 
+#include <cstdint>
 #include <string>
 
 namespace gaitbench::datasets {
@@ -18,6 +19,10 @@ inline constexpr const char* kIntrinsicsFile = "intrinsics.json";
 inline constexpr const char* kExtrinsicsFile = "extrinsics.json";
 inline constexpr const char* kFramesFile = "frames.csv";
 inline constexpr const char* kReadingsFile = "readings.csv";
+inline constexpr const char* kSensorsDir = "sensors";      // DIR/sensors/<id>/
+inline constexpr const char* kDepthDir = "depth";          // DIR/sensors/<id>/depth/NNNNNN.png
+inline constexpr const char* kLabelsDir = "labels";        // DIR/sensors/<id>/labels/NNNNNN.png
+inline constexpr const char* kAmplitudeDir = "amplitude";  // time of flight only
 
 // "000042.png": frame files are numbered with six digits (more when a sequence needs them).
 std::string frame_file_name(int64_t frame);

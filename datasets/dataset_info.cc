@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "datasets/csv_reader.h"
 #include "datasets/dataset_format.h"
 #include "datasets/png_io.h"
 #include "sim/core/errors.h"
@@ -13,15 +14,6 @@ namespace gaitbench::datasets {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
 
 // Checks a CSV: every row has the header's columns and a numeric first time-like cell. Returns
 // the data rows; appends problems.
@@ -38,11 +30,11 @@ std::vector<std::vector<std::string>> check_csv(const fs::path& path, const std:
     problems.push_back(name + ": empty");
     return rows;
   }
-  const size_t columns = split(line).size();
+  const size_t columns = split_csv_line(line).size();
   int64_t number = 1;
   while (std::getline(in, line)) {
     ++number;
-    std::vector<std::string> cells = split(line);
+    std::vector<std::string> cells = split_csv_line(line);
     if (cells.size() != columns) {
       problems.push_back(name + ":" + std::to_string(number) + ": " + std::to_string(cells.size()) +
                          " cells, the header has " + std::to_string(columns));
@@ -93,8 +85,8 @@ DatasetInfo inspect_dataset(const fs::path& dir, const InspectOptions& options) 
   }
 
   std::vector<std::string> ids;
-  if (fs::is_directory(dir / "sensors", ec)) {
-    for (const auto& entry : fs::directory_iterator(dir / "sensors", ec)) {
+  if (fs::is_directory(dir / kSensorsDir, ec)) {
+    for (const auto& entry : fs::directory_iterator(dir / kSensorsDir, ec)) {
       if (entry.is_directory()) ids.push_back(entry.path().filename().string());
     }
   }
@@ -102,7 +94,7 @@ DatasetInfo inspect_dataset(const fs::path& dir, const InspectOptions& options) 
   sim::Image<uint16_t> depth;
   sim::Image<uint8_t> labels;
   for (const std::string& id : ids) {
-    const fs::path sensor = dir / "sensors" / id;
+    const fs::path sensor = dir / kSensorsDir / id;
     const std::string prefix = "sensors/" + id + "/";
     SensorSummary summary;
     summary.id = id;
@@ -119,7 +111,7 @@ DatasetInfo inspect_dataset(const fs::path& dir, const InspectOptions& options) 
     if (frames) {
       for (const auto& row : rows) {
         const fs::path file = row[2];
-        const fs::path label_file = fs::path("labels") / file.filename();
+        const fs::path label_file = fs::path(kLabelsDir) / file.filename();
         for (const fs::path& f : {file, label_file}) {
           if (!fs::exists(sensor / f, ec)) {
             info.problems.push_back(prefix + f.string() + ": missing");

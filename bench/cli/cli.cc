@@ -10,8 +10,10 @@
 #include <vector>
 
 #include "algorithms/tracker_registry.h"
+#include "bench/cli/export_command.h"
 #include "bench/cli/shipped_scenes.h"
 #include "datasets/dataset_info.h"
+#include "datasets/export/webdataset_export.h"
 #include "datasets/generate.h"
 #include "sim/core/errors.h"
 #include "sim/scene/scene_loader.h"
@@ -50,14 +52,14 @@ struct GenerateArgs {
   std::string shard;
   bool resume = false;
   std::string format = "dir";
+  uint64_t shard_bytes = 1'000'000'000;  // --format webdataset: --shard-size
   bool no_noise = false;
   bool quiet = false;
 };
 
 int run_generate(const GenerateArgs& args) {
-  if (args.format != "dir") {
-    throw sim::InputError("--format " + args.format +
-                          ": only 'dir' is written by this version (webdataset is planned)");
+  if (args.format != "dir" && args.format != "webdataset") {
+    throw sim::InputError("--format " + args.format + ": must be dir or webdataset");
   }
   if (!args.shard.empty()) throw sim::InputError("--shard: not supported by this version yet");
   if (args.resume) throw sim::InputError("--resume: not supported by this version yet");
@@ -69,6 +71,12 @@ int run_generate(const GenerateArgs& args) {
   options.noise = !args.no_noise;
   options.progress = !args.quiet && isatty(fileno(stderr)) != 0;
   options.threads = args.threads;
+  if (args.format == "webdataset") {
+    const datasets::GenerateSummary summary =
+        datasets::generate_webdataset(load_scene_args(args.scene), options, args.shard_bytes);
+    if (!args.quiet) std::cout << summary.brief() << " (webdataset shards)\n";
+    return 0;
+  }
   const datasets::GenerateSummary summary =
       datasets::generate_dataset(load_scene_args(args.scene), options);
   if (!args.quiet) std::cout << summary.full();
@@ -147,6 +155,8 @@ int dispatch(int argc, char** argv) {
   generate->add_option("--shard", gen.shard, "write part I of N of a sweep")->type_name("I/N");
   generate->add_flag("--resume", gen.resume, "finish an interrupted sequence");
   generate->add_option("--format", gen.format, "dir | webdataset");
+  generate->add_option("--shard-size", gen.shard_bytes, "webdataset: shard size limit, bytes")
+      ->transform(CLI::AsSizeValue(true));
   generate->add_flag("--no-noise", gen.no_noise, "clean sensor signals (range limits still apply)");
   generate->add_flag("--quiet", gen.quiet, "no progress and no summary");
 
@@ -165,6 +175,9 @@ int dispatch(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember({"trackers", "sensors", "patterns", "scenes"}));
 
+  ExportArgs export_args;
+  CLI::App* export_command = add_export_command(app, export_args);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -181,6 +194,7 @@ int dispatch(int argc, char** argv) {
   if (scene->parsed()) return run_scene(scene_args);
   if (list->parsed()) return run_list(list_what);
   if (info->parsed()) return run_info(info_dir);
+  if (export_command->parsed()) return run_export(export_args);
   return 2;
 }
 

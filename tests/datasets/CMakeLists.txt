@@ -1,3 +1,4 @@
 gaitbench_add_test(datasets_test
-  SOURCES png_io_test.cc csv_file_test.cc dataset_info_test.cc generate_test.cc
+  SOURCES png_io_test.cc csv_file_test.cc dataset_info_test.cc dataset_reader_test.cc generate_test.cc
   LIBS gaitbench_datasets nlohmann_json::nlohmann_json)
+add_subdirectory(export)
