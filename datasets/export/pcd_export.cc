@@ -1,10 +1,13 @@
 #include "datasets/export/pcd_export.h"
 
+#include <pcl/io/lzf.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -27,7 +30,6 @@ void export_pcd(const DatasetReader& reader, const std::filesystem::path& out,
     total += static_cast<int64_t>(all_frames.back().size());
   }
   int64_t done = 0;
-  pcl::PCDWriter writer;
   sim::DepthImageMm depth;
   sim::LabelImage labels;
   for (size_t k = 0; k < sensors.size(); ++k) {
@@ -44,8 +46,20 @@ void export_pcd(const DatasetReader& reader, const std::filesystem::path& out,
         rays[static_cast<size_t>(v * w + u)] = sensor.camera.ray(u, v).cast<float>();
       }
     }
-    pcl::PointCloud<pcl::PointXYZL> cloud(static_cast<uint32_t>(w), static_cast<uint32_t>(h));
-    cloud.is_dense = false;  // NaN where there is no reading
+    // PCL gives the header (and the LZF compressor); the points are laid out as PCL's
+    // binary_compressed has them, one plane per field (x..., y..., z..., label...), into buffers
+    // reused frame after frame. PCL's own writer allocates and maps fresh buffers per file, four
+    // times slower here.
+    pcl::PointCloud<pcl::PointXYZL> shape(static_cast<uint32_t>(w), static_cast<uint32_t>(h));
+    shape.is_dense = false;  // NaN where there is no reading
+    const std::string header = pcl::PCDWriter::generateHeader(shape) + "DATA binary_compressed\n";
+    const size_t n = rays.size();
+    std::vector<char> planes(n * 16);
+    std::vector<char> compressed(n * 16 * 3 / 2 + 8);
+    float* px = reinterpret_cast<float*>(planes.data());
+    float* py = px + n;
+    float* pz = py + n;
+    uint32_t* plabel = reinterpret_cast<uint32_t*>(pz + n);
     CsvFile index(dir / kFramesFile, {"frame", "t_s", "file"});
     const float nan = std::numeric_limits<float>::quiet_NaN();
     for (const FrameRecord& frame : all_frames[k]) {
@@ -57,36 +71,37 @@ void export_pcd(const DatasetReader& reader, const std::filesystem::path& out,
                               ": image size differs from intrinsics.json (" + std::to_string(w) +
                               "x" + std::to_string(h) + ")");
       }
-      for (size_t i = 0; i < rays.size(); ++i) {
-        pcl::PointXYZL& p = cloud.points[i];
+      for (size_t i = 0; i < n; ++i) {
         const uint16_t mm = depth.data()[i];
         if (mm == 0) {
-          p.x = p.y = p.z = nan;
+          px[i] = py[i] = pz[i] = nan;
         } else {
           const Eigen::Vector3f xyz = rays[i] * (static_cast<float>(mm) * 0.001f);
-          p.x = xyz.x();
-          p.y = xyz.y();
-          p.z = xyz.z();
+          px[i] = xyz.x();
+          py[i] = xyz.y();
+          pz[i] = xyz.z();
         }
-        p.label = labels.data()[i];
+        plabel[i] = labels.data()[i];
       }
+      const auto raw_size = static_cast<uint32_t>(planes.size());
+      const uint32_t packed = pcl::lzfCompress(planes.data(), raw_size, compressed.data() + 8,
+                                               static_cast<uint32_t>(compressed.size() - 8));
       const std::string name = std::filesystem::path(frame.file).stem().string() + ".pcd";
       const std::filesystem::path path = dir / name;
+      if (packed == 0) throw sim::RuntimeFailure(path.string() + ": LZF compression failed");
+      std::memcpy(compressed.data(), &packed, 4);
+      std::memcpy(compressed.data() + 4, &raw_size, 4);
       const std::filesystem::path tmp = temporary_sibling(path);
-      int status = -1;
-      try {
-        status = writer.writeBinaryCompressed(tmp.string(), cloud);
-      } catch (const pcl::PCLException& e) {
+      StdioFile file(std::fopen(tmp.c_str(), "wb"));
+      if (!file)
+        throw sim::RuntimeFailure(path.string() + ": cannot write: " + std::strerror(errno));
+      if (std::fwrite(header.data(), 1, header.size(), file.get()) != header.size() ||
+          std::fwrite(compressed.data(), 1, packed + 8, file.get()) != packed + 8) {
+        file.reset();
         std::filesystem::remove(tmp);
-        throw sim::RuntimeFailure(path.string() + ": cannot write: " + e.what());
+        throw sim::RuntimeFailure(path.string() + ": cannot write: " + std::strerror(errno));
       }
-      std::error_code ec;
-      if (status != 0) {
-        std::filesystem::remove(tmp, ec);
-        throw sim::RuntimeFailure(path.string() + ": cannot write (PCL)");
-      }
-      std::filesystem::rename(tmp, path, ec);
-      if (ec) throw sim::RuntimeFailure(path.string() + ": cannot rename: " + ec.message());
+      close_and_rename(std::move(file), tmp, path);
       export_detail::count_file(summary, path);
       index.integer(frame.index).text(frame.t.str()).text(name);
       index.end_row();

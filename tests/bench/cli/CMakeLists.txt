@@ -1,2 +1,2 @@
-gaitbench_add_test(bench_cli_test SOURCES cli_test.cc LIBS gaitbench_bench)
+gaitbench_add_test(bench_cli_test SOURCES cli_test.cc export_command_test.cc LIBS gaitbench_bench)
 add_dependencies(bench_cli_test gaitbench)

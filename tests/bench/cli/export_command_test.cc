@@ -1,0 +1,86 @@
+// `gaitbench export` and `generate --format webdataset` through the real program: exit codes,
+// one-line errors, and what lands in the output directory.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "../../datasets/test_dir.h"
+
+namespace gaitbench::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using gaitbench::testing::TestDir;
+
+struct Result {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Result run(const TestDir& dir, const std::string& args) {
+  const std::string command = std::string(GAITBENCH_BINARY) + " " + args + " >" +
+                              (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
+  const int status = std::system(command.c_str());
+  Result r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(dir / "stdout");
+  r.err = slurp(dir / "stderr");
+  return r;
+}
+
+TEST(ExportCommandTest, ExportsAndRefusesBadRequestsInOneLine) {
+  TestDir dir;
+  const std::string seq = (dir / "seq").string();
+  ASSERT_EQ(
+      run(dir, "generate rollator_kinect_feet --out " + seq + " --frames 4 --quiet").exit_code, 0);
+  Result r = run(
+      dir, "export " + seq + " --to webdataset --shard-size 300kB --out " + (dir / "wds").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("webdataset: 4 frames"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "wds/rollator_kinect_feet-000001.tar"));  // 300 kB: several
+  EXPECT_TRUE(fs::exists(dir / "wds/export.json"));
+
+  for (const std::string& bad :
+       {"export " + seq + " --to ply --out " + (dir / "a").string(),
+        "export " + seq + " --to pcd --sensor kinect_head --out " + (dir / "b").string(),
+        "export " + (dir / "nowhere").string() + " --to bvh --out " + (dir / "c").string(),
+        "export " + seq + " --to trc --out " + (dir / "wds").string()}) {
+    r = run(dir, bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "a"));
+  EXPECT_FALSE(fs::exists(dir / "b"));
+}
+
+TEST(ExportCommandTest, GenerateFormatWebDatasetWritesShards) {
+  TestDir dir;
+  const Result r = run(dir, "generate rollator_kinect_feet --frames 3 --format webdataset --out " +
+                                (dir / "wds").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "wds/rollator_kinect_feet-000000.tar"));
+  EXPECT_TRUE(fs::exists(dir / "wds/rollator_kinect_feet-shards.json"));
+  EXPECT_FALSE(fs::exists(dir / "wds/.dataset"));
+  EXPECT_EQ(run(dir, "generate rollator_kinect_feet --frames 3 --format tfrecord --out " +
+                         (dir / "x").string())
+                .exit_code,
+            2);
+}
+
+}  // namespace
+}  // namespace gaitbench::bench
