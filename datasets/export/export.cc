@@ -135,7 +135,7 @@ std::vector<const SensorCalibration*> image_sensors(const DatasetReader& reader,
   };
   std::string type_list;
   for (const std::string& t : types) type_list += (type_list.empty() ? "" : " or ") + t;
-  if (type_list.empty()) type_list = "image sensor (depth and labels)";
+  type_list += type_list.empty() ? "an image sensor (depth and labels)" : " sensors";
   if (options.sensor) {
     const SensorCalibration& s = reader.sensor(*options.sensor);
     if (!wanted(s)) {
@@ -149,8 +149,8 @@ std::vector<const SensorCalibration*> image_sensors(const DatasetReader& reader,
     if (wanted(s)) out.push_back(&s);
   }
   if (out.empty()) {
-    throw sim::InputError(reader.dir().string() + ": no " + type_list + " to export --to " +
-                          std::string(format));
+    throw sim::InputError(reader.dir().string() + ": nothing to export --to " +
+                          std::string(format) + ", which takes " + type_list);
   }
   return out;
 }
