@@ -194,10 +194,18 @@ GenerateSummary generate_webdataset(sim::Scene scene, const GenerateOptions& opt
   export_options.shard_bytes = shard_bytes;
   ExportSummary exported;
   exported.out = options.out;
-  std::string scene_yaml;
-  read_bytes(staged.out / kSceneFile, scene_yaml);
-  write_file_atomic(options.out / kSceneFile, scene_yaml);
-  export_webdataset(reader, options.out, export_options, exported);
+  try {
+    std::string scene_yaml;
+    read_bytes(staged.out / kSceneFile, scene_yaml);
+    write_file_atomic(options.out / kSceneFile, scene_yaml);
+    export_webdataset(reader, options.out, export_options, exported);
+  } catch (...) {
+    // No shards without their index: remove what the packing wrote (the staged dataset stays).
+    for (const auto& entry : fs::directory_iterator(options.out, ec)) {
+      if (entry.path() != staged.out) fs::remove_all(entry.path(), ec);
+    }
+    throw;
+  }
   fs::remove_all(staged.out, ec);
   if (ec) {
     throw sim::RuntimeFailure(staged.out.string() +

@@ -23,8 +23,9 @@ void export_webdataset(const DatasetReader& reader, const std::filesystem::path&
 
 // `gaitbench generate --format webdataset`: generates the directory format into
 // options.out/.dataset (hidden), packs it into shards in options.out, copies scene.yaml beside
-// them, and removes the staging directory once the shard index is written. An interrupted run
-// leaves no shard index (and any shards it wrote are whole, each renamed into place).
+// them, and removes the staging directory once the shard index is written. A failed run removes
+// the shards it wrote; one killed leaves no shard index (the shards it wrote are whole, each
+// renamed into place) and the staging dataset without its manifest.
 GenerateSummary generate_webdataset(sim::Scene scene, const GenerateOptions& options,
                                     uint64_t shard_bytes);
 

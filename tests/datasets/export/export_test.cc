@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -151,6 +152,37 @@ TEST_F(ExportTest, FakenectRecordingReplaysIntoALibfreenectProgram) {
     }
   }
   EXPECT_GT(with_depth, static_cast<int64_t>(frames.size()) * 640 * 480 / 2);
+}
+
+TEST(FakenectExportTest, AQuarterResolutionStreamIsDoubledTo640x480) {
+  TestDir dir;
+  GenerateOptions options;
+  options.out = dir / "seq";
+  options.frames = 2;
+  generate_dataset(
+      sim::load_scene(
+          std::string(GAITBENCH_SOURCE_DIR) + "/scenes/rollator_kinect_feet.yaml",
+          {"sensors.kinect_feet.resolution.0=320", "sensors.kinect_feet.resolution.1=240"}),
+      options);
+  export_dataset(options.out, ExportFormat::kFakenect, dir / "rec");
+  const DatasetReader reader(options.out);
+  const std::vector<FrameRecord> frames = reader.read_frames("kinect_feet");
+  const std::vector<std::string> index = lines_of(slurp(dir / "rec/INDEX.txt"));
+  ASSERT_EQ(index.size(), 2 * frames.size());
+  sim::DepthImageMm depth;
+  reader.read_depth("kinect_feet", frames[0], depth);
+  ASSERT_EQ(depth.width(), 320);
+  const std::string pgm = slurp(dir / "rec" / index[0]);
+  ASSERT_EQ(pgm.size(), 17u + 640u * 480u * 2u);
+  std::vector<uint16_t> raw(640 * 480);
+  std::memcpy(raw.data(), pgm.data() + 17, raw.size() * 2);
+  for (int v = 0; v < 480; ++v) {
+    for (int u = 0; u < 640; ++u) {
+      ASSERT_EQ(raw[static_cast<size_t>(v * 640 + u)],
+                sim::kinect_raw_from_depth_mm(depth.at(u / 2, v / 2)))
+          << u << "," << v;
+    }
+  }
 }
 
 TEST_F(ExportTest, PcdCloudsLoadWithPclOrganisedInTheSensorFrame) {
