@@ -509,6 +509,52 @@ TEST_F(ExportTest, WebDatasetShardsGroupEachFramesSampleAndStayUnderTheSize) {
   EXPECT_EQ(lines_of(slurp(dir / "list"))[0], "000000.depth.png");
 }
 
+TEST(MultiSensorExportTest, KeysNameTheSensorAndFakenectWantsOneKinect) {
+  TestDir dir;
+  std::string yaml = slurp(std::string(GAITBENCH_SOURCE_DIR) + "/scenes/rollator_kinect_feet.yaml");
+  const auto at = yaml.find("targets:");
+  ASSERT_NE(at, std::string::npos);
+  yaml.insert(at,
+              "  kinect_head:\n    type: kinect_v1\n    mount: rollator\n"
+              "    xyz_m: [0.50, 0.0, 1.20]\n    rpy_deg: [0, 20, 180]\n"
+              "    resolution: [320, 240]\n    rate_hz: 30\n");
+  GenerateOptions options;
+  options.out = dir / "seq";
+  options.frames = 3;
+  generate_dataset(sim::load_scene_from_string(yaml, "two_kinects.yaml"), options);
+
+  try {
+    export_dataset(options.out, ExportFormat::kFakenect, dir / "rec");
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const sim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("kinect_feet, kinect_head"), std::string::npos)
+        << e.what();
+  }
+  ExportOptions one;
+  one.sensor = "kinect_head";
+  EXPECT_EQ(export_dataset(options.out, ExportFormat::kFakenect, dir / "rec", one).sensors,
+            std::vector<std::string>{"kinect_head"});
+
+  const ExportSummary wds = export_dataset(options.out, ExportFormat::kWebDataset, dir / "wds");
+  const auto members = read_tar(dir / "wds/rollator_kinect_feet-000000.tar");
+  ASSERT_EQ(members.size(), 3u * static_cast<size_t>(wds.items));
+  EXPECT_EQ(members.front().first, "kinect_feet/000000.depth.png");
+  EXPECT_EQ(members.back().first.substr(0, 12), "kinect_head/");
+  const ExportSummary pcd = export_dataset(options.out, ExportFormat::kPcd, dir / "pcd");
+  EXPECT_TRUE(fs::exists(dir / "pcd/kinect_head/000000.pcd") ||
+              fs::exists(dir / "pcd/kinect_head/000001.pcd"));
+  pcl::PointCloud<pcl::PointXYZL> cloud;
+  const auto head = DatasetReader(options.out).read_frames("kinect_head");
+  ASSERT_FALSE(head.empty());
+  ASSERT_EQ(
+      pcl::io::loadPCDFile(
+          (dir / "pcd/kinect_head" / (fs::path(head[0].file).stem().string() + ".pcd")).string(),
+          cloud),
+      0);
+  EXPECT_EQ(cloud.width, 320u);
+  EXPECT_EQ(pcd.sensors.size(), 2u);
+}
+
 TEST_F(ExportTest, GenerateWritesWebDatasetShardsAndNoStagingLeft) {
   TestDir dir;
   GenerateOptions options;
