@@ -344,6 +344,39 @@ std::vector<FrameRecord> DatasetReader::read_frames(const std::string& sensor_id
   return frames;
 }
 
+std::vector<sim::ScalarReading> DatasetReader::read_readings(const std::string& sensor_id) const {
+  const SensorCalibration& s = sensor(sensor_id);
+  const std::string name =
+      dir_.string() + "/" + kSensorsDir + "/" + sensor_id + "/" + kReadingsFile;
+  if (s.has_images) throw sim::InputError(name + ": " + s.type + " has frames, not readings");
+  const CsvTable table = CsvTable::read(sensor_dir(sensor_id) / kReadingsFile, name);
+  const size_t t = table.column("t_s");
+  const bool ir = s.type == "ir_sharp";
+  const size_t a = table.column(ir ? "distance_m" : "ticks_left");
+  const size_t b = table.column(ir ? "voltage_v" : "ticks_right");
+  const size_t valid = ir ? table.column("valid") : 0;
+  std::vector<sim::ScalarReading> readings(table.rows());
+  for (size_t r = 0; r < table.rows(); ++r) {
+    sim::ScalarReading& out = readings[r];
+    out.index = static_cast<int64_t>(r);
+    out.stamp = table.stamp(r, t);
+    if (ir) {
+      out.distance_m = table.number(r, a);
+      out.voltage_v = table.number(r, b);
+      out.valid = table.integer(r, valid) != 0;
+    } else {
+      out.ticks_left = table.integer(r, a);
+      out.ticks_right = table.integer(r, b);
+    }
+  }
+  const int64_t expected = manifest_frames(sensor_id);
+  if (static_cast<int64_t>(readings.size()) != expected) {
+    throw sim::InputError(name + ": " + std::to_string(readings.size()) +
+                          " readings, the manifest says " + std::to_string(expected));
+  }
+  return readings;
+}
+
 namespace {
 
 // The sample pair around t and the weight of the second, clamped to the ends.

@@ -22,6 +22,7 @@
 #include "sim/motion/gait_events.h"
 #include "sim/motion/joint_angles.h"
 #include "sim/scene/scene.h"
+#include "sim/scene/simulator.h"
 
 namespace gaitbench::datasets {
 
@@ -83,6 +84,9 @@ class DatasetReader {
   std::vector<sim::StrideRecord> read_strides() const;
   // frames.csv of an image sensor, checked against the manifest's count.
   std::vector<FrameRecord> read_frames(const std::string& sensor) const;
+  // readings.csv of a scalar sensor (ir_sharp: distance, voltage, valid; wheel_odometer: ticks),
+  // the other fields left at their defaults; index is the row number.
+  std::vector<sim::ScalarReading> read_readings(const std::string& sensor) const;
 
   std::filesystem::path sensor_dir(const std::string& sensor) const;
   std::filesystem::path depth_path(const std::string& sensor, const FrameRecord& frame) const;

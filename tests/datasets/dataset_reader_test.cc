@@ -109,6 +109,32 @@ TEST(DatasetReaderTest, ReadsBackWhatTheGeneratorWrote) {
   EXPECT_NO_THROW(reader.read_strides());
 }
 
+TEST(DatasetReaderTest, ReadsScalarSensorReadings) {
+  gaitbench::testing::TestDir dir;
+  GenerateOptions options;
+  options.out = dir / "seq";
+  options.duration_s = 0.3;
+  generate_dataset(
+      sim::load_scene(std::string(GAITBENCH_SOURCE_DIR) + "/scenes/robuwalker_tof_ir.yaml"),
+      options);
+  const DatasetReader reader(options.out);
+  const SensorCalibration& ir = reader.sensor("ir_left");
+  EXPECT_EQ(ir.type, "ir_sharp");
+  EXPECT_FALSE(ir.has_images);
+  const std::vector<sim::ScalarReading> readings = reader.read_readings("ir_left");
+  ASSERT_EQ(static_cast<int64_t>(readings.size()), reader.manifest_frames("ir_left"));
+  ASSERT_GE(readings.size(), 2u);
+  EXPECT_LT(readings[0].stamp, readings[1].stamp);
+  for (const auto& r : readings) {
+    EXPECT_GT(r.voltage_v, 0.0);
+    if (r.valid) {
+      EXPECT_GT(r.distance_m, 0.1);
+    }
+  }
+  EXPECT_THROW(reader.read_frames("ir_left"), sim::InputError);
+  EXPECT_THROW(reader.read_readings("tof"), sim::InputError);
+}
+
 TEST(DatasetReaderTest, DamageIsAOneLineInputErrorNamingTheFile) {
   gaitbench::testing::TestDir dir;
   const fs::path seq = make_dataset(dir);
