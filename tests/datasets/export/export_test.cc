@@ -559,7 +559,7 @@ TEST_F(ExportTest, GenerateWritesWebDatasetShardsAndNoStagingLeft) {
   TestDir dir;
   GenerateOptions options;
   options.out = dir / "wds";
-  options.frames = 3;
+  options.frames = 8;  // as the suite's dataset
   generate_webdataset(shipped_scene(), options, 1'000'000'000);
   EXPECT_FALSE(fs::exists(dir / "wds/.dataset"));
   EXPECT_TRUE(fs::exists(dir / "wds/scene.yaml"));
@@ -567,7 +567,10 @@ TEST_F(ExportTest, GenerateWritesWebDatasetShardsAndNoStagingLeft) {
   ASSERT_EQ(index["shardlist"].size(), 1u);
   const auto members = read_tar(dir / "wds/rollator_kinect_feet-000000.tar");
   EXPECT_EQ(members.size(), 3 * index["shardlist"][0]["nsamples"].get<size_t>());
-  EXPECT_GE(members.size(), 6u);
+  // The same bytes as generating the directory format and exporting it.
+  export_dataset(dataset(), ExportFormat::kWebDataset, dir / "exported");
+  EXPECT_TRUE(slurp(dir / "wds/rollator_kinect_feet-000000.tar") ==
+              slurp(dir / "exported/rollator_kinect_feet-000000.tar"));
   // A second run refuses the directory now holding shards.
   EXPECT_THROW(generate_webdataset(shipped_scene(), options, 1'000'000'000), sim::InputError);
 }
