@@ -33,7 +33,9 @@ void discard(const fs::path& out, bool created) {
     fs::remove_all(out, ec);
     return;
   }
-  for (const auto& entry : fs::directory_iterator(out, ec)) fs::remove_all(entry.path(), ec);
+  std::vector<fs::path> entries;  // listed first: removing while iterating is unspecified
+  for (const auto& entry : fs::directory_iterator(out, ec)) entries.push_back(entry.path());
+  for (const fs::path& p : entries) fs::remove_all(p, ec);
 }
 
 }  // namespace

@@ -201,9 +201,11 @@ GenerateSummary generate_webdataset(sim::Scene scene, const GenerateOptions& opt
     export_webdataset(reader, options.out, export_options, exported);
   } catch (...) {
     // No shards without their index: remove what the packing wrote (the staged dataset stays).
+    std::vector<fs::path> written;
     for (const auto& entry : fs::directory_iterator(options.out, ec)) {
-      if (entry.path() != staged.out) fs::remove_all(entry.path(), ec);
+      if (entry.path() != staged.out) written.push_back(entry.path());
     }
+    for (const fs::path& p : written) fs::remove_all(p, ec);
     throw;
   }
   fs::remove_all(staged.out, ec);
