@@ -10,8 +10,10 @@
 #include <vector>
 
 #include "algorithms/tracker_registry.h"
+#include "bench/cli/export_command.h"
 #include "bench/cli/shipped_scenes.h"
 #include "datasets/dataset_info.h"
+#include "datasets/export/webdataset_export.h"
 #include "datasets/generate.h"
 #include "datasets/sweep.h"
 #include "datasets/sweep_generate.h"
@@ -53,14 +55,14 @@ struct GenerateArgs {
   std::string shard;
   bool resume = false;
   std::string format = "dir";
+  uint64_t shard_bytes = 1'000'000'000;  // --format webdataset: --shard-size
   bool no_noise = false;
   bool quiet = false;
 };
 
 int run_generate(const GenerateArgs& args) {
-  if (args.format != "dir") {
-    throw sim::InputError("--format " + args.format +
-                          ": only 'dir' is written by this version (webdataset is planned)");
+  if (args.format != "dir" && args.format != "webdataset") {
+    throw sim::InputError("--format " + args.format + ": must be dir or webdataset");
   }
   if (args.threads < 1) throw sim::InputError("--threads: must be >= 1");
   const datasets::Shard shard =
@@ -76,6 +78,11 @@ int run_generate(const GenerateArgs& args) {
 
   const auto path = resolve_scene_argument(args.scene.scene);
   if (path && datasets::is_sweep_file(*path)) {
+    if (args.format == "webdataset") {
+      throw sim::InputError(
+          "--format webdataset: a sweep is written as sequence directories; pack each with "
+          "gaitbench export DIR --to webdataset");
+    }
     datasets::SweepOptions sweep_options;
     sweep_options.generate = options;
     sweep_options.shard = shard;
@@ -93,6 +100,12 @@ int run_generate(const GenerateArgs& args) {
       std::cout << "shard " << args.shard
                 << ": a single scene is one sequence, written by shard 0; nothing to do here\n";
     }
+    return 0;
+  }
+  if (args.format == "webdataset") {
+    const datasets::GenerateSummary summary =
+        datasets::generate_webdataset(std::move(scene), options, args.shard_bytes);
+    if (!args.quiet) std::cout << summary.brief() << " (webdataset shards)\n";
     return 0;
   }
   const datasets::GenerateSummary summary = datasets::generate_dataset(std::move(scene), options);
@@ -186,6 +199,8 @@ int dispatch(int argc, char** argv) {
                      "finish an interrupted sequence or sweep (byte-identical to an uninterrupted "
                      "run; complete sequences are kept)");
   generate->add_option("--format", gen.format, "dir | webdataset");
+  generate->add_option("--shard-size", gen.shard_bytes, "webdataset: shard size limit, bytes")
+      ->transform(CLI::AsSizeValue(true));
   generate->add_flag("--no-noise", gen.no_noise, "clean sensor signals (range limits still apply)");
   generate->add_flag("--quiet", gen.quiet, "no progress and no summary");
 
@@ -207,6 +222,9 @@ int dispatch(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember({"trackers", "sensors", "patterns", "scenes"}));
 
+  ExportArgs export_args;
+  CLI::App* export_command = add_export_command(app, export_args);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -223,6 +241,7 @@ int dispatch(int argc, char** argv) {
   if (scene->parsed()) return run_scene(scene_args);
   if (list->parsed()) return run_list(list_what);
   if (info->parsed()) return run_info(info_dir, info_quick);
+  if (export_command->parsed()) return run_export(export_args);
   return 2;
 }
 
