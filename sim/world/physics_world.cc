@@ -504,6 +504,13 @@ struct PhysicsWorld::Impl {
   std::array<int, kSegmentCount> segment_object{};
   size_t box_count = 0;
   std::vector<Support> supports;
+  struct StaticBox {  // a static box as a Bullet shape, for body-box distances
+    const btBoxShape* shape = nullptr;
+    btTransform X_WB;
+    std::pair<btVector3, btVector3> aabb;
+    uint8_t label = label::kBackground;
+  };
+  std::vector<StaticBox> static_boxes;
 
   // The rollator's cylinders (children of its compound) and the segment proxies, as Bullet
   // shapes, with their current world transforms and bounds (refreshed by update()).
@@ -613,6 +620,12 @@ struct PhysicsWorld::Impl {
     box.shape = Shape::kBox;
     box.half = 0.5 * size;
     add_object(label, {box}, shape, X_WB, false);
+    StaticBox sb;
+    sb.shape = &shape;
+    sb.X_WB = to_bt(X_WB);
+    shape.getAabb(sb.X_WB, sb.aabb.first, sb.aabb.second);
+    sb.label = label;
+    static_boxes.push_back(sb);
     return box_count++;
   }
 
@@ -809,6 +822,24 @@ struct PhysicsWorld::Impl {
     return deepest;
   }
 
+  // Signed distance from segment s's proxy to the nearest static box labelled `label`.
+  std::optional<BodyStaticContact> static_distance(int s, uint8_t label) const {
+    const auto su = static_cast<size_t>(s);
+    std::optional<BodyStaticContact> best;
+    for (const StaticBox& box : static_boxes) {
+      if (box.label != label) continue;
+      for (size_t c = cone_begin[su]; c < cone_begin[su + 1]; ++c) {
+        btVector3 p;
+        const double d =
+            convex_distance(*cone_shapes[c], segment_X_WS[su], *box.shape, box.X_WB, p);
+        if (!best || d < best->distance_m) {
+          best = BodyStaticContact{static_cast<Segment>(s), label, d, to_eigen(p)};
+        }
+      }
+    }
+    return best;
+  }
+
   FootContact foot_contact(Side side) const {
     FootContact out;
     if (body == nullptr || !params.subject) return out;
@@ -910,6 +941,36 @@ std::optional<BodyRollatorContact> PhysicsWorld::deepest_body_rollator_contact()
 }
 
 FootContact PhysicsWorld::foot_contact(Side side) const { return impl_->foot_contact(side); }
+
+std::optional<BodyStaticContact> PhysicsWorld::body_static_distance(Segment segment,
+                                                                    uint8_t label) const {
+  if (!has_subject()) return std::nullopt;
+  return impl_->static_distance(index(segment), label);
+}
+
+std::optional<BodyStaticContact> PhysicsWorld::deepest_body_static_contact(uint8_t label) const {
+  std::optional<BodyStaticContact> deepest;
+  if (!has_subject()) return deepest;
+  for (int s = 0; s < kSegmentCount; ++s) {
+    // Only pairs whose bounds meet can penetrate.
+    const auto su = static_cast<size_t>(s);
+    bool near = false;
+    for (const auto& box : impl_->static_boxes) {
+      if (box.label != label) continue;
+      for (size_t c = impl_->cone_begin[su]; c < impl_->cone_begin[su + 1]; ++c) {
+        near = near || aabb_overlap(impl_->cone_aabb[c].first, impl_->cone_aabb[c].second,
+                                    box.aabb.first, box.aabb.second, 0.0);
+      }
+    }
+    if (!near) continue;
+    const auto c = impl_->static_distance(s, label);
+    if (c && -c->distance_m > impl_->params.contact_tolerance_m &&
+        (!deepest || c->distance_m < deepest->distance_m)) {
+      deepest = c;
+    }
+  }
+  return deepest;
+}
 
 std::optional<TimedBodyRollatorContact> find_first_body_rollator_contact(PhysicsWorld& world,
                                                                          const MotionModel& motion,

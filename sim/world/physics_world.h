@@ -136,6 +136,15 @@ struct BodyRollatorContact {
   Eigen::Vector3d p_R = Eigen::Vector3d::Zero();  // the same point in the rollator frame
 };
 
+// A body proxy against a static box (table, chair, treadmill deck, box target): the signed
+// distance between them, < 0 when the proxy penetrates the box.
+struct BodyStaticContact {
+  Segment segment = Segment::kPelvis;
+  uint8_t label = 0;                              // the box's part label
+  double distance_m = 0.0;                        // signed: > 0 apart, < 0 penetrating
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // nearest (or deepest) point on the box
+};
+
 // One foot against the support surfaces (floor, treadmill belt). Clearances are signed: > 0 above
 // the surface, < 0 below it (penetrating), exact for the plane and the box faces.
 struct FootContact {
@@ -184,6 +193,13 @@ class PhysicsWorld {
   void body_rollator_contacts(std::vector<BodyRollatorContact>& out) const;
   // The deepest of them, if any. Allocation-free.
   std::optional<BodyRollatorContact> deepest_body_rollator_contact() const;
+
+  // The nearest static box with `label` to segment's proxy, if there is such a box.
+  // Allocation-free.
+  std::optional<BodyStaticContact> body_static_distance(Segment segment, uint8_t label) const;
+  // The deepest penetration of any body proxy into a static box with `label` beyond
+  // contact_tolerance_m, if any (a subject reaching into the table). Allocation-free.
+  std::optional<BodyStaticContact> deepest_body_static_contact(uint8_t label) const;
 
   // The foot's clearance to the support surfaces at the current state.
   FootContact foot_contact(Side side) const;

@@ -1,2 +1,2 @@
 gaitbench_add_test(sim_motion_test SOURCES periodic_curve_test.cc walking_gait_test.cc LIBS gaitbench_sim)
-target_sources(sim_motion_test PRIVATE running_gait_test.cc)
+target_sources(sim_motion_test PRIVATE running_gait_test.cc seated_reach_test.cc)
