@@ -73,7 +73,7 @@ void SeatedReachParams::validate() const {
   check_range(seat_height_m, 0.25, 0.8, "seat_height_m");
   check_range(seat_depth_m, 0.2, 1.0, "seat_depth_m");
   check_range(backrest_thickness_m, 0.0, 0.2, "backrest_thickness_m");
-  check_range(table_edge_x_m, 0.0, 1.0, "table_edge_x_m");
+  check_range(table_edge_x_m, -1.0, 1.5, "table_edge_x_m");
   check_range(table_height_m, seat_height_m + 0.05, 1.3, "table_height_m");
   for (const Eigen::Vector2d& t : targets) {
     if (!t.allFinite()) throw ParamError("targets", "must be finite");

@@ -237,6 +237,32 @@ void validate_target(const Scene& scene, const TargetSpec& t, const std::string&
   finite(p + ".rpy_deg", t.rpy_deg);
 }
 
+// The posture, reaching and furniture keys (seated scenes, seed 004).
+void validate_seated(const Scene& scene) {
+  const MotionSpec& m = scene.motion;
+  one_of("motion.posture", m.posture, {"standing", "seated_calibration"});
+  one_of("motion.reach_condition", m.reach_condition,
+         {"free", "shoulder_constrained", "elbow_constrained"});
+  one_of("motion.reach_hand", m.reach_hand, {"right", "left"});
+  in_range("motion.reach_time_s", m.reach_time_s, 0.2, false, 5, false);
+  for (std::size_t i = 0; i < m.reach_targets_m.size(); ++i) {
+    finite("motion.reach_targets_m." + std::to_string(i), m.reach_targets_m[i]);
+  }
+  finite("table.xyz_m", scene.table.xyz_m);
+  finite("table.yaw_deg", scene.table.yaw_deg);
+  in_range("table.size_m.0", scene.table.size_m[0], 0.2, false, 5, false);
+  in_range("table.size_m.1", scene.table.size_m[1], 0.2, false, 5, false);
+  in_range("table.height_m", scene.table.height_m, 0.3, false, 1.3, false);
+  finite("chair.xyz_m", scene.chair.xyz_m);
+  finite("chair.yaw_deg", scene.chair.yaw_deg);
+  in_range("chair.seat_height_m", scene.chair.seat_height_m, 0.25, false, 0.8, false);
+  if (!(scene.table.height_m > scene.chair.seat_height_m + 0.05)) {
+    fail("table.height_m", "must be more than 5 cm above chair.seat_height_m (" +
+                               num(scene.chair.seat_height_m) + "), got " +
+                               num(scene.table.height_m));
+  }
+}
+
 }  // namespace
 
 void validate(const Scene& scene) {
@@ -248,6 +274,8 @@ void validate(const Scene& scene) {
   one_of("subject.sex", scene.subject.sex, {"male", "female"});
   in_range("subject.height_m", scene.subject.height_m, 1.0, false, 2.3, false);
   in_range("subject.mass_kg", scene.subject.mass_kg, 25, false, 250, false);
+  one_of("subject.table", scene.subject.table, {"de_leva", "winter"});
+  in_range("subject.variation", scene.subject.variation, 0, false, 0.1, false);
 
   const MotionSpec& m = scene.motion;
   one_of("motion.type", m.type, motion_types());
@@ -260,6 +288,7 @@ void validate(const Scene& scene) {
   one_of("motion.pattern", m.pattern, gait_patterns());
   in_range("motion.severity", m.severity, 0, false, 1, false);
   in_range("motion.variability", m.variability, 0, false, 0.5, false);
+  validate_seated(scene);
 
   // Rollator dimensions: positive and within what walking aids are built to.
   const RollatorSpec& r = scene.rollator;

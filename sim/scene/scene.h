@@ -17,6 +17,12 @@ struct SubjectSpec {
   double height_m = 1.75;    // body height, m
   double mass_kg = 75.0;     // body mass, kg
 
+  // The anthropometric table: de_leva (1996, the default) | winter (2009).
+  std::string table = "de_leva";
+  // Per-subject variation of segment lengths and radii, fraction (0.03 = within 3 %), drawn from
+  // the scene seed; 0 = the table's mean subject.
+  double variation = 0.0;
+
   bool operator==(const SubjectSpec&) const = default;  // field by field (tests, round trips)
 };
 
@@ -29,6 +35,18 @@ struct MotionSpec {
   std::string pattern = "normal";     // one of the ten patterns of CONTRACTS.md, or normal
   double severity = 1.0;              // 0..1, strength of the pattern
   double variability = 0.0;           // stride-to-stride coefficient of variation
+  // static: the posture held, standing | seated_calibration (seed 004: seated at the table, hands
+  // on it, elbows at a right angle)
+  std::string posture = "standing";
+  // seated_reach (seed 004): free | shoulder_constrained | elbow_constrained
+  std::string reach_condition = "free";
+  std::string reach_hand = "right";  // right | left
+  double reach_time_s = 1.0;         // one reach, rest to target, s (the way back takes as long)
+  // The three targets on the table top, (x, y) in the table frame (table.xyz_m, x away from the
+  // sitter), m; five reaches to each in turn. Defaults: ipsilateral, ahead and contralateral of
+  // the right hand, within about an arm's length.
+  std::array<std::array<double, 2>, 3> reach_targets_m{
+      {{-0.15, -0.25}, {-0.13, 0.0}, {-0.18, 0.15}}};
 
   bool operator==(const MotionSpec&) const = default;  // field by field (tests, round trips)
 };
@@ -44,6 +62,23 @@ struct RollatorSpec {
   double subject_distance_m = 0.30;
 
   bool operator==(const RollatorSpec&) const = default;  // field by field (tests, round trips)
+};
+
+// Seated scenes (seated_reach, static seated_calibration): the table and the chair, in the world.
+struct TableSpec {
+  std::array<double, 3> xyz_m{0.6, 0.0, 0.0};  // on the floor under the top's centre, world, m
+  double yaw_deg = 0.0;                        // x away from the sitter
+  std::array<double, 2> size_m{0.8, 1.2};      // top along x (depth) and y (width), m
+  double height_m = 0.74;  // top surface above the floor, m (office tables 0.72-0.76)
+
+  bool operator==(const TableSpec&) const = default;
+};
+struct ChairSpec {
+  std::array<double, 3> xyz_m{0.0, 0.0, 0.0};  // on the floor under the seat's centre, world, m
+  double yaw_deg = 0.0;                        // the way the sitter faces
+  double seat_height_m = 0.45;  // seat surface above the floor, m (adult chairs 0.43-0.48)
+
+  bool operator==(const ChairSpec&) const = default;
 };
 
 struct SensorSpec {
@@ -96,6 +131,8 @@ struct Scene {
   SubjectSpec subject;
   MotionSpec motion;
   RollatorSpec rollator;
+  TableSpec table;
+  ChairSpec chair;
   std::vector<SensorSpec> sensors;  // in file order
   std::vector<TargetSpec> targets;
 

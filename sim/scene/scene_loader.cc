@@ -513,6 +513,8 @@ class Loader {
             {"motion", [&](const Node& n, const std::string& p) { decode_motion(n, p, s.motion); }},
             {"rollator",
              [&](const Node& n, const std::string& p) { decode_rollator(n, p, s.rollator); }},
+            {"table", [&](const Node& n, const std::string& p) { decode_table(n, p, s.table); }},
+            {"chair", [&](const Node& n, const std::string& p) { decode_chair(n, p, s.chair); }},
             {"sensors",
              [&](const Node& n, const std::string& p) { decode_sensors(n, p, s.sensors); }},
             {"targets",
@@ -528,6 +530,8 @@ class Loader {
             {"sex", [&](const Node& n, const std::string& p) { s.sex = string(n, p); }},
             {"height_m", [&](const Node& n, const std::string& p) { s.height_m = number(n, p); }},
             {"mass_kg", [&](const Node& n, const std::string& p) { s.mass_kg = number(n, p); }},
+            {"table", [&](const Node& n, const std::string& p) { s.table = string(n, p); }},
+            {"variation", [&](const Node& n, const std::string& p) { s.variation = number(n, p); }},
         });
   }
 
@@ -545,7 +549,53 @@ class Loader {
             {"severity", [&](const Node& n, const std::string& p) { m.severity = number(n, p); }},
             {"variability",
              [&](const Node& n, const std::string& p) { m.variability = number(n, p); }},
+            {"posture", [&](const Node& n, const std::string& p) { m.posture = string(n, p); }},
+            {"reach_condition",
+             [&](const Node& n, const std::string& p) { m.reach_condition = string(n, p); }},
+            {"reach_hand",
+             [&](const Node& n, const std::string& p) { m.reach_hand = string(n, p); }},
+            {"reach_time_s",
+             [&](const Node& n, const std::string& p) { m.reach_time_s = number(n, p); }},
+            {"reach_targets_m",
+             [&](const Node& n, const std::string& p) { m.reach_targets_m = points<3>(n, p); }},
         });
+  }
+
+  // A list of N points (x, y), each a list of two numbers.
+  template <std::size_t N>
+  std::array<std::array<double, 2>, N> points(const Node& n, const std::string& path) {
+    if (n.kind != Node::Kind::Seq || n.items.size() != N) {
+      fail(n, path,
+           "expected a list of " + std::to_string(N) + " [x, y] points, got " + describe(n));
+    }
+    std::array<std::array<double, 2>, N> out{};
+    for (std::size_t i = 0; i < N; ++i) {
+      const std::string p = join_path(path, std::to_string(i));
+      locations_[p] = where(n.items[i]);
+      out[i] = numbers<2>(n.items[i], p);
+    }
+    return out;
+  }
+
+  void decode_table(const Node& node, const std::string& path, TableSpec& t) {
+    fields(
+        node, path, "a map of table settings",
+        {
+            {"xyz_m", [&](const Node& n, const std::string& p) { t.xyz_m = numbers<3>(n, p); }},
+            {"yaw_deg", [&](const Node& n, const std::string& p) { t.yaw_deg = number(n, p); }},
+            {"size_m", [&](const Node& n, const std::string& p) { t.size_m = numbers<2>(n, p); }},
+            {"height_m", [&](const Node& n, const std::string& p) { t.height_m = number(n, p); }},
+        });
+  }
+
+  void decode_chair(const Node& node, const std::string& path, ChairSpec& c) {
+    fields(node, path, "a map of chair settings",
+           {
+               {"xyz_m", [&](const Node& n, const std::string& p) { c.xyz_m = numbers<3>(n, p); }},
+               {"yaw_deg", [&](const Node& n, const std::string& p) { c.yaw_deg = number(n, p); }},
+               {"seat_height_m",
+                [&](const Node& n, const std::string& p) { c.seat_height_m = number(n, p); }},
+           });
   }
 
   void decode_rollator(const Node& node, const std::string& path, RollatorSpec& r) {

@@ -146,6 +146,8 @@ std::string scene_to_yaml(const Scene& scene) {
   w.line(2, "sex", quote(s.sex));
   w.line(2, "height_m", num(s.height_m));
   w.line(2, "mass_kg", num(s.mass_kg));
+  w.line(2, "table", quote(s.table));
+  w.line(2, "variation", num(s.variation));
 
   const MotionSpec& m = scene.motion;
   w.section(0, "motion");
@@ -156,6 +158,17 @@ std::string scene_to_yaml(const Scene& scene) {
   w.line(2, "pattern", quote(m.pattern));
   w.line(2, "severity", num(m.severity));
   w.line(2, "variability", num(m.variability));
+  w.line(2, "posture", quote(m.posture));
+  w.line(2, "reach_condition", quote(m.reach_condition));
+  w.line(2, "reach_hand", quote(m.reach_hand));
+  w.line(2, "reach_time_s", num(m.reach_time_s));
+  {
+    std::string points = "[";
+    for (std::size_t i = 0; i < m.reach_targets_m.size(); ++i) {
+      points += (i > 0 ? ", " : "") + flow(m.reach_targets_m[i]);
+    }
+    w.line(2, "reach_targets_m", points + "]");
+  }
 
   const RollatorSpec& r = scene.rollator;
   w.section(0, "rollator");
@@ -166,6 +179,16 @@ std::string scene_to_yaml(const Scene& scene) {
   w.line(2, "wheel_radius_m", num(r.wheel_radius_m));
   w.line(2, "tube_radius_m", num(r.tube_radius_m));
   w.line(2, "subject_distance_m", num(r.subject_distance_m));
+
+  w.section(0, "table");
+  w.line(2, "xyz_m", flow(scene.table.xyz_m));
+  w.line(2, "yaw_deg", num(scene.table.yaw_deg));
+  w.line(2, "size_m", flow(scene.table.size_m));
+  w.line(2, "height_m", num(scene.table.height_m));
+  w.section(0, "chair");
+  w.line(2, "xyz_m", flow(scene.chair.xyz_m));
+  w.line(2, "yaw_deg", num(scene.chair.yaw_deg));
+  w.line(2, "seat_height_m", num(scene.chair.seat_height_m));
 
   if (scene.sensors.empty()) {
     w.line(0, "sensors", "{}");

@@ -11,12 +11,14 @@
 #include "sim/core/units.h"
 #include "sim/motion/gait_shape.h"
 #include "sim/motion/walking_gait.h"
+#include "sim/scene/motion_factory.h"
 #include "sim/sensors/ir_sharp.h"
 #include "sim/sensors/kinect_timing.h"
 #include "sim/sensors/kinect_v1.h"
 #include "sim/sensors/sensor_catalog.h"
 #include "sim/sensors/tof_sr4000.h"
 #include "sim/sensors/wheel_odometer.h"
+#include "sim/world/furniture.h"
 #include "sim/world/obj_mesh.h"
 #include "sim/world/rollator_wheels.h"
 
@@ -114,15 +116,14 @@ struct Simulator::ScalarModel {
 Simulator::Simulator(Scene scene, const SimulatorOptions& options)
     : scene_(std::move(scene)), options_(options) {
   const MotionSpec& m = scene_.motion;
-  const bool treadmill = m.type == "treadmill_walk";
-  const bool walking = m.type == "rollator_walk" || m.type == "overground_walk" || treadmill;
-  if (scene_.subject.present && !walking && m.type != "static") {
-    throw InputError("motion.type: '" + m.type +
-                     "' is not simulated in this version (walking, treadmill walking and static "
-                     "so far)");
-  }
+  const bool treadmill = on_treadmill(m);
   if (treadmill && scene_.rollator.present) {
-    throw InputError("rollator.present: a treadmill walk has no rollator; set it to false");
+    throw InputError("rollator.present: a treadmill " +
+                     std::string(m.type == "treadmill_run" ? "run" : "walk") +
+                     " has no rollator; set it to false");
+  }
+  if (is_seated(m) && scene_.rollator.present) {
+    throw InputError("rollator.present: a seated subject has no rollator; set it to false");
   }
 
   WorldParams world;
@@ -134,7 +135,8 @@ Simulator::Simulator(Scene scene, const SimulatorOptions& options)
   rp.handle_height_m = scene_.rollator.handle_height_m;
   rp.wheel_radius_m = scene_.rollator.wheel_radius_m;
   rp.tube_radius_m = scene_.rollator.tube_radius_m;
-  const double travel = (m.type == "static" || treadmill ? 0.0 : m.speed_mps) * scene_.duration_s;
+  const double travel =
+      (m.type == "static" || treadmill || is_seated(m) ? 0.0 : m.speed_mps) * scene_.duration_s;
   world.floor_min_x_m = -15.0;
   world.floor_max_x_m = travel + 15.0;
   world.subject = scene_.subject.present;
@@ -143,14 +145,18 @@ Simulator::Simulator(Scene scene, const SimulatorOptions& options)
   if (treadmill) world.floor_z_m = -world.treadmill_size_m.z();
 
   if (scene_.subject.present) {
-    AnthropometryParams ap;
-    ap.sex = scene_.subject.sex == "female" ? Sex::kFemale : Sex::kMale;
-    ap.height_m = scene_.subject.height_m;
-    ap.mass_kg = scene_.subject.mass_kg;
-    body_ = std::make_unique<BodyModel>(make_body_model(ap));
-
+    const AnthropometryParams ap = anthropometry_params(scene_);
+    try {
+      body_ = std::make_unique<BodyModel>(make_body_model(ap));
+    } catch (const ParamError& e) {
+      throw InputError("subject." + e.field() + ": " + e.rule());
+    }
+    // Running and seated scenes (motion_factory.h); walking and standing below.
+    motion_ = make_motion_model(scene_, *body_);
+  }
+  if (scene_.subject.present && !motion_) {
     const bool holds_rollator = m.type == "rollator_walk" && scene_.rollator.present;
-    GaitShape shape = normal_gait(m.type == "static" ? 0.0 : m.speed_mps, ap.height_m,
+    GaitShape shape = normal_gait(m.type == "static" ? 0.0 : m.speed_mps, scene_.subject.height_m,
                                   m.cadence_spm.value_or(0.0), m.step_width_m, holds_rollator);
     shape = apply_pattern(shape, m.pattern, m.severity, body_->foot_length_m);
     shape.stationary = m.type == "static";
@@ -176,6 +182,12 @@ Simulator::Simulator(Scene scene, const SimulatorOptions& options)
     }
   }
   world_ = std::make_unique<World>(world, body_.get());
+  const std::optional<Furniture> seated = furniture(scene_);
+  const std::vector<FurnitureBox> furniture_parts =
+      seated ? furniture_boxes(seated->table, seated->chair) : std::vector<FurnitureBox>{};
+  for (SceneObject& object : furniture_objects(furniture_parts)) {
+    world_->add_object(std::move(object));
+  }
 
   // The Bullet world: contacts (the subject must not walk into the frame) and IR ray queries.
   PhysicsWorldParams physics;
@@ -192,8 +204,16 @@ Simulator::Simulator(Scene scene, const SimulatorOptions& options)
   physics.rollator_params = rp;
   physics.subject = body_ != nullptr;
   physics.hands_hold_handles = m.type == "rollator_walk";
+  if (seated) {
+    physics.table = seated->table;
+    physics.chair = seated->chair;
+  }
   physics_ = std::make_unique<PhysicsWorld>(physics, body_.get());
+  for (const FurnitureBox& b : furniture_parts) {
+    if (!b.in_params) physics_->add_box(b.X_WB, b.size_m, b.label);
+  }
   check_subject_clears_rollator();
+  if (seated && motion_) check_subject_clears_table(*physics_, *motion_, scene_);
 
   for (const SensorSpec& spec : scene_.sensors) {
     const SensorTypeInfo* type = find_sensor_type(spec.type);
@@ -430,7 +450,7 @@ std::vector<StrideRecord> Simulator::strides(const std::vector<GaitEvent>& event
   if (!motion_) return {};
   GaitEventOptions options;
   // On a treadmill footprints are measured on the belt, which carries them backward.
-  if (scene_.motion.type == "treadmill_walk") options.surface_speed_mps = scene_.motion.speed_mps;
+  if (on_treadmill(scene_.motion)) options.surface_speed_mps = scene_.motion.speed_mps;
   return stride_table(*motion_, events, options);
 }
 

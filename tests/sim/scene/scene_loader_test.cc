@@ -260,7 +260,7 @@ TEST_F(SceneLoaderTest, UnknownKeys) {
   EXPECT_EQ(error_of("subject: {sex: male, shoe_size: 42}\n"),
             at() +
                 ":1:22: subject.shoe_size: unknown key 'shoe_size'; "
-                "known keys: present, sex, height_m, mass_kg");
+                "known keys: present, sex, height_m, mass_kg, table, variation");
   EXPECT_EQ(error_of("sensors:\n  k:\n    type: kinect_v1\n    rte_hz: 30\n"),
             at() + ":4:5: sensors.k.rte_hz: unknown key 'rte_hz', did you mean 'rate_hz'?");
   EXPECT_EQ(error_of("targets:\n  - type: box\n    sise_m: [1, 1, 1]\n"),
@@ -553,6 +553,8 @@ TEST_F(SceneLoaderTest, WriterLayout) {
             "  sex: male\n"
             "  height_m: 1.75\n"
             "  mass_kg: 75\n"
+            "  table: de_leva\n"
+            "  variation: 0\n"
             "motion:\n"
             "  type: rollator_walk\n"
             "  speed_mps: 0.8\n"
@@ -560,6 +562,11 @@ TEST_F(SceneLoaderTest, WriterLayout) {
             "  pattern: normal\n"
             "  severity: 1\n"
             "  variability: 0\n"
+            "  posture: standing\n"
+            "  reach_condition: free\n"
+            "  reach_hand: right\n"
+            "  reach_time_s: 1\n"
+            "  reach_targets_m: [[-0.15, -0.25], [-0.13, 0], [-0.18, 0.15]]\n"
             "rollator:\n"
             "  present: true\n"
             "  length_m: 0.62\n"
@@ -568,6 +575,15 @@ TEST_F(SceneLoaderTest, WriterLayout) {
             "  wheel_radius_m: 0.1\n"
             "  tube_radius_m: 0.0125\n"
             "  subject_distance_m: 0.3\n"
+            "table:\n"
+            "  xyz_m: [0.6, 0, 0]\n"
+            "  yaw_deg: 0\n"
+            "  size_m: [0.8, 1.2]\n"
+            "  height_m: 0.74\n"
+            "chair:\n"
+            "  xyz_m: [0, 0, 0]\n"
+            "  yaw_deg: 0\n"
+            "  seat_height_m: 0.45\n"
             "sensors:\n"
             "  kinect_feet:\n"
             "    type: kinect_v1\n"
@@ -614,7 +630,7 @@ TEST_F(SceneLoaderTest, RoundTripOfEveryFieldAndAwkwardValues) {
   s.duration_s = 0.1 + 0.2;
   s.gt_rate_hz = 1.0 / 3.0;
   s.floor = false;
-  s.subject = {false, "female", 1.0000000000000002, 249.99999999999997};
+  s.subject = {false, "female", 1.0000000000000002, 249.99999999999997, "winter", 0.1};
   s.motion.type = "treadmill_run";
   s.motion.speed_mps = 5.999999999999999;
   s.motion.cadence_spm = 171.42857142857142;
@@ -623,6 +639,13 @@ TEST_F(SceneLoaderTest, RoundTripOfEveryFieldAndAwkwardValues) {
   s.motion.severity = 1e-300;
   s.motion.variability = 0.5;
   s.rollator = {false, 0.7, 0.6, 0.9, 0.125, 0.015, -0.25};
+  s.motion.posture = "seated_calibration";
+  s.motion.reach_condition = "elbow_constrained";
+  s.motion.reach_hand = "left";
+  s.motion.reach_time_s = 0.2 + 0.1;
+  s.motion.reach_targets_m = {{{-0.1, 1e-9}, {0, -0.0}, {0.30000000000000004, 5}}};
+  s.table = {{1.5, -2, 0.1}, -90, {0.2, 5}, 1.3};
+  s.chair = {{-1, 2, 0}, 270.5, 0.8};
   SensorSpec c;
   c.id = "cam_0";
   c.type = "rgb_camera";
@@ -669,6 +692,71 @@ TEST_F(SceneLoaderTest, RoundTripOfEveryFieldAndAwkwardValues) {
   EXPECT_TRUE(std::signbit(back.sensors[0].xyz_m[0]));  // -0 stays -0
   EXPECT_EQ(back.name, s.name);
   EXPECT_EQ(back.seed, s.seed);
+}
+
+// The subject's table and variation, the static posture, the reaching keys and the furniture:
+// read, defaulted, and refused with the place in the file.
+TEST_F(SceneLoaderTest, SeatedReachingPostureAndAnthropometryKeys) {
+  const Scene d = load_scene(write("d.yaml", "name: d\n"));
+  EXPECT_EQ(d.subject.table, "de_leva");
+  EXPECT_EQ(d.subject.variation, 0.0);
+  EXPECT_EQ(d.motion.posture, "standing");
+  EXPECT_EQ(d.motion.reach_condition, "free");
+  EXPECT_EQ(d.table.height_m, 0.74);
+  EXPECT_EQ(d.chair.seat_height_m, 0.45);
+  const Scene s = load_scene(write("s.yaml",
+                                   "subject: {table: winter, variation: 0.03}\n"
+                                   "motion:\n"
+                                   "  type: seated_reach\n"
+                                   "  reach_condition: shoulder_constrained\n"
+                                   "  reach_hand: left\n"
+                                   "  reach_time_s: 1.2\n"
+                                   "  reach_targets_m: [[-0.1, 0.2], [0, 0], [0.1, -0.2]]\n"
+                                   "table: {xyz_m: [0.7, 0.1, 0], yaw_deg: 5, size_m: [0.9, 1.5], "
+                                   "height_m: 0.72}\n"
+                                   "chair: {xyz_m: [0.1, 0.1, 0], seat_height_m: 0.5}\n"),
+                             {"motion.reach_targets_m.1=[0.05, 0.01]", "chair.yaw_deg=5"});
+  EXPECT_EQ(s.subject.table, "winter");
+  EXPECT_EQ(s.subject.variation, 0.03);
+  EXPECT_EQ(s.motion.reach_condition, "shoulder_constrained");
+  EXPECT_EQ(s.motion.reach_hand, "left");
+  EXPECT_EQ(s.motion.reach_time_s, 1.2);
+  EXPECT_EQ(s.motion.reach_targets_m[0], (std::array<double, 2>{-0.1, 0.2}));
+  EXPECT_EQ(s.motion.reach_targets_m[1], (std::array<double, 2>{0.05, 0.01}));
+  EXPECT_EQ(s.table.size_m, (std::array<double, 2>{0.9, 1.5}));
+  EXPECT_EQ(s.table.yaw_deg, 5.0);
+  EXPECT_EQ(s.chair.seat_height_m, 0.5);
+  EXPECT_EQ(s.chair.yaw_deg, 5.0);
+
+  EXPECT_EQ(error_of("subject: {table: zatsiorsky}\n"),
+            at() + ":1:18: subject.table: must be one of de_leva|winter, got 'zatsiorsky'");
+  EXPECT_EQ(error_of("subject:\n  variation: 0.2\n"),
+            at() + ":2:14: subject.variation: must be <= 0.1, got 0.2");
+  EXPECT_EQ(error_of("motion: {posture: sitting}\n"),
+            at() +
+                ":1:19: motion.posture: must be one of standing|seated_calibration, got "
+                "'sitting'");
+  EXPECT_EQ(error_of("motion:\n  reach_condition: elbow_constraint\n"),
+            at() +
+                ":2:20: motion.reach_condition: must be one of "
+                "free|shoulder_constrained|elbow_constrained, got 'elbow_constraint', did you "
+                "mean 'elbow_constrained'?");
+  EXPECT_EQ(error_of("motion:\n  reach_targets_m: [[0, 0], [1, 2]]\n"),
+            at() +
+                ":2:20: motion.reach_targets_m: expected a list of 3 [x, y] points, got a list "
+                "of 2 items");
+  EXPECT_EQ(error_of("motion:\n  reach_targets_m: [[0, 0], [1, 2], [.nan, 0]]\n"),
+            at() + ":2:38: motion.reach_targets_m.2.0: must be a finite number, got .nan");
+  EXPECT_EQ(error_of("table: {height_m: 0.4}\n"),
+            at() +
+                ":1:19: table.height_m: must be more than 5 cm above chair.seat_height_m "
+                "(0.45), got 0.4");
+  EXPECT_EQ(error_of("chair:\n  seat_height_m: 0.1\n"),
+            at() + ":2:18: chair.seat_height_m: must be >= 0.25, got 0.1");
+  EXPECT_EQ(error_of("table: {legs: 4}\n"),
+            at() +
+                ":1:9: table.legs: unknown key 'legs'; known keys: xyz_m, yaw_deg, size_m, "
+                "height_m");
 }
 
 TEST_F(SceneLoaderTest, ValidateCatchesScenesBuiltInCode) {
