@@ -57,6 +57,10 @@ std::unique_ptr<MotionModel> make_motion_model(const Scene& scene, const BodyMod
   const MotionSpec& m = scene.motion;
   try {
     if (m.type == "treadmill_run") {
+      if (m.pattern != "normal") {
+        throw InputError("motion.pattern: treadmill_run runs the normal pattern only, got '" +
+                         m.pattern + "'");
+      }
       RunningGaitParams p;
       p.speed_mps = m.speed_mps;
       p.belt_speed_mps = m.speed_mps;
