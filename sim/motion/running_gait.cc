@@ -364,9 +364,17 @@ RunningGait::FootPose RunningGait::swing_pose(int side, double t) const {
   const double w_on = smoothstep((u - 0.5) / 0.5);
   const double w_raw = 1.0 - w_off - w_on;
   FootPose f;
-  // Along the belt and across: from rest on the belt at toe-off, to rest on it at heel strike.
-  f.ankle.head<2>() =
-      w_off * start.ankle.head<2>() + w_raw * raw.ankle.head<2>() + w_on * end.ankle.head<2>();
+  // Along the belt and across: the template's path relative to the pelvis, offset so it leaves
+  // from the toe-off pose and lands on the next footprint, and eased from rest on the belt at
+  // toe-off and to rest on it at heel strike (no slide at either contact).
+  Eigen::Vector2d xy = raw.ankle.head<2>() +
+                       w_off * (start.ankle.head<2>() - raw_off.ankle.head<2>()) +
+                       w_on * (end.ankle.head<2>() - raw_on.ankle.head<2>());
+  const double ease_off = 1.0 - smoothstep(u / 0.2);
+  const double ease_on = smoothstep((u - 0.8) / 0.2);
+  xy = (1.0 - ease_off - ease_on) * xy + ease_off * start.ankle.head<2>() +
+       ease_on * end.ankle.head<2>();
+  f.ankle.head<2>() = xy;
   f.pitch = w_off * start.pitch + w_raw * raw.pitch + w_on * end.pitch;
   // Up: the template's own vertical motion, offset to leave and land exactly (so the foot leaves
   // the belt rising and strikes it falling).

@@ -166,11 +166,11 @@ TEST(RunningGaitTest, BonesStayRigidAndKneesFlexAsRunnersDo) {
   const auto events = detect_gait_events(*r.gait, 1.0, 11.0, r.options);
   const auto strides = stride_table(*r.gait, events, r.options);
   double worst = 0;
-  std::vector<double> stance_peak, swing_peak, trunk;
+  std::vector<double> stance_peak, swing_peak, trunk, knee_contact, hip_min, hip_max;
   JointAngles angles;
   for (const StrideRecord& st : strides) {
     if (st.side != 0) continue;
-    double kst = 0, ksw = 0;
+    double kst = 0, ksw = 0, hmin = 1e9, hmax = -1e9;
     const double t_off = st.t_start_s + st.stance_fraction * st.stride_time_s;
     for (double t = st.t_start_s; t < st.t_end_s; t += 0.002) {
       r.gait->evaluate(t, s);
@@ -186,13 +186,28 @@ TEST(RunningGaitTest, BonesStayRigidAndKneesFlexAsRunnersDo) {
       compute_joint_angles(s.body, s.X_WR, angles);
       const double knee = rad_to_deg(angles[static_cast<size_t>(angle_index("knee_flexion_l"))]);
       (t < t_off ? kst : ksw) = std::max(t < t_off ? kst : ksw, knee);
+      if (t == st.t_start_s) knee_contact.push_back(knee);
+      const double hip = rad_to_deg(angles[static_cast<size_t>(angle_index("hip_flexion_l"))]);
+      hmin = std::min(hmin, hip);
+      hmax = std::max(hmax, hip);
       trunk.push_back(rad_to_deg(angles[static_cast<size_t>(angle_index("trunk_flexion"))]));
     }
     stance_peak.push_back(kst);
     swing_peak.push_back(ksw);
+    hip_min.push_back(hmin);
+    hip_max.push_back(hmax);
   }
-  std::printf("knee peak stance %.1f deg, swing %.1f deg, trunk flexion %.1f deg\n",
-              mean(stance_peak), mean(swing_peak), mean(trunk));
+  std::printf(
+      "knee at contact %.1f deg, peak stance %.1f deg, swing %.1f deg; hip %.1f..%.1f deg; trunk "
+      "flexion %.1f deg\n",
+      mean(knee_contact), mean(stance_peak), mean(swing_peak), mean(hip_min), mean(hip_max),
+      mean(trunk));
+  EXPECT_NEAR(mean(knee_contact), 20.0, 6.0);  // 21 deg at foot strike (level treadmill running)
+  // Hip flexion peaks near 40 deg late in swing and extends to a few degrees at toe-off
+  // (Novacheck 1998, jogging).
+  EXPECT_NEAR(mean(hip_max), 40.0, 6.0);
+  EXPECT_LT(mean(hip_min), 0.0);
+  EXPECT_GT(mean(hip_min), -15.0);
   EXPECT_LT(worst, 1e-9);
   EXPECT_NEAR(mean(stance_peak), 43.0, 5.0);
   EXPECT_GE(mean(swing_peak), 88.0);

@@ -187,8 +187,8 @@ TEST(SeatedReachTest, ConstraintsShiftTheWorkToTheTrunk) {
   EXPECT_GT(free.elbow_max - free.elbow_min, 40.0);
 }
 
-// In the Bullet world with the table and chair: the body never enters the table, the pelvis sits
-// on the seat, and the feet stay on the floor.
+// In the Bullet world with the table and chair: the body never enters the table or the chair, the
+// pelvis sits on the seat, and the feet stay on the floor.
 TEST(SeatedReachTest, SitsOnTheChairAndStaysOutOfTheTable) {
   for (const ReachCondition c : kConditions) {
     const Reacher r = make_reacher(c);
@@ -206,6 +206,11 @@ TEST(SeatedReachTest, SitsOnTheChairAndStaysOutOfTheTable) {
         const auto d = world.body_static_distance(static_cast<Segment>(seg), label::kTable);
         table_min = std::min(table_min, d->distance_m);
       }
+      // Resting on the chair, not in it (the backrest included).
+      const auto chair = world.deepest_body_static_contact(label::kChair);
+      EXPECT_FALSE(chair.has_value())
+          << reach_condition_name(c) << " t " << t << ": " << segment_name(chair->segment)
+          << " enters the chair by " << -chair->distance_m * 1e3 << " mm";
       const auto seat = world.body_static_distance(Segment::kPelvis, label::kChair);
       ASSERT_TRUE(seat.has_value());
       seat_min = std::min(seat_min, seat->distance_m);
