@@ -89,10 +89,15 @@ TEST(MotionFactoryTest, SitarReachingSeesTableChairAndArm) {
 }
 
 TEST(MotionFactoryTest, ConditionsAndCalibrationPoseFromTheScene) {
-  for (const char* condition : {"free", "shoulder_constrained", "elbow_constrained"}) {
-    EXPECT_NO_THROW(Simulator(
-        scene_with("sitar_reaching.yaml", {std::string("motion.reach_condition=") + condition})))
-        << condition;
+  // Every condition with either hand clears the table over the whole sequence (the Simulator
+  // checks it in Bullet at construction).
+  for (const char* hand : {"right", "left"}) {
+    for (const char* condition : {"free", "shoulder_constrained", "elbow_constrained"}) {
+      EXPECT_NO_THROW(Simulator(
+          scene_with("sitar_reaching.yaml", {std::string("motion.reach_condition=") + condition,
+                                             std::string("motion.reach_hand=") + hand})))
+          << condition << " " << hand;
+    }
   }
   Simulator still(scene_with("sitar_reaching.yaml",
                              {"motion.type=static", "motion.posture=seated_calibration"}));
