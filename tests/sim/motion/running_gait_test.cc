@@ -230,3 +230,48 @@ TEST(RunningGaitTest, SameSeedSameMotion) {
 
 }  // namespace
 }  // namespace gaitbench::sim
+
+namespace gaitbench::sim {
+namespace {
+
+// Slow jogging to a brisk run: the stance geometry is found, the flight share follows the
+// shorter contact, and the feet still ride the belt.
+TEST(RunningGaitTest, WorksAcrossRunningSpeeds) {
+  const BodyModel body = make_body_model({Sex::kFemale, 1.62, 58.0});
+  const FootContactGeometry g = foot_contact_geometry(body);
+  double last_flight = 0.0;
+  for (const double v : {1.6, 2.5, 3.5}) {
+    RunningGaitParams p;
+    p.speed_mps = v;
+    p.belt_speed_mps = v;
+    p.duration_s = 6.0;
+    const RunningGait run(body, p);
+    GaitEventOptions options;
+    options.surface_speed_mps = v;
+    const auto strides = stride_table(run, detect_gait_events(run, 1.0, 5.0, options), options);
+    ASSERT_GE(strides.size(), 8u) << v;
+    double step = 0, n = 0;
+    for (const StrideRecord& s : strides) {
+      if (std::isnan(s.step_length_m)) continue;
+      step += s.step_length_m;
+      ++n;
+    }
+    EXPECT_NEAR(step / n, run.step_length_m(), 0.02 * run.step_length_m()) << v;
+    MotionState s;
+    int flight = 0, total = 0;
+    for (double t = 1.0; t < 5.0; t += 0.001, ++total) {
+      run.evaluate(t, s);
+      flight += foot_clearance(g, s.body.segment(Segment::kFootL)) > 1e-4 &&
+                foot_clearance(g, s.body.segment(Segment::kFootR)) > 1e-4;
+    }
+    const double share = static_cast<double>(flight) / total;
+    std::printf("%.1f m/s: cadence %.1f, step %.3f m, stance %.3f, flight %.3f\n", v,
+                run.cadence_spm(), step / n, run.stance_fraction(), share);
+    EXPECT_NEAR(share, 1.0 - 2.0 * run.stance_fraction(), 0.02) << v;
+    EXPECT_GT(share, last_flight) << v;  // more time in the air as the runner speeds up
+    last_flight = share;
+  }
+}
+
+}  // namespace
+}  // namespace gaitbench::sim
