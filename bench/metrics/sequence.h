@@ -12,6 +12,9 @@
 #include <vector>
 
 #include "sim/body/skeleton.h"
+#include "sim/core/camera.h"
+#include "sim/core/image.h"
+#include "sim/core/pose.h"
 #include "sim/core/stamp.h"
 #include "sim/motion/gait_events.h"
 #include "sim/motion/joint_angles.h"
@@ -49,6 +52,34 @@ struct EstimateRow {
 struct EstimateTable {
   std::vector<EstimateRow> rows;                      // any order on input; scoring sorts by stamp
   std::optional<std::vector<sim::GaitEvent>> events;  // events.csv, when the tracker gives one
+};
+
+// How long one process() call took (steady clock), for results.json's latency_ms.
+struct LatencySample {
+  int64_t frame = 0;
+  sim::Stamp stamp;
+  double ms = 0.0;
+};
+
+// A depth frame kept for the report's strip (true and estimated skeletons drawn over it).
+struct StripFrame {
+  int64_t frame = 0;
+  sim::Stamp stamp;
+  sim::PinholeCamera camera;
+  sim::Pose X_RC = sim::Pose::Identity();  // optical frame in the rollator frame (the true one)
+  sim::DepthImageMm depth_mm;
+};
+
+// Everything one tracker did on one sequence: what the scorer scores, the results directory
+// holds and the report draws.
+struct TrackerRun {
+  std::string tracker;
+  bool reference = false;  // oracle, perturbed_oracle: labelled as references everywhere
+  SequenceTruth truth;
+  EstimateTable estimates;
+  std::vector<LatencySample> latency;  // empty when scored from a file (gaitbench score)
+  double budget_ms = 0.0;              // a third of the sensor period (DESIGN.md)
+  std::vector<StripFrame> strip;
 };
 
 }  // namespace gaitbench::bench
