@@ -28,13 +28,15 @@ struct LegShape {
 };
 
 struct GaitShape {
-  double cadence_spm = 100.0;            // steps per minute
-  double step_length_m = 0.55;           // along the walking direction
-  double step_width_m = 0.12;            // between the ankle centres
-  double stance_fraction = 0.62;         // of the gait cycle (toe-off at 62 %, Perry)
-  bool stationary = false;               // standing still: both feet flat, no steps
-  double trunk_flexion_deg = 0.0;        // forward lean of the trunk
-  double pelvic_tilt_deg = 10.0;         // anterior tilt (Perry's hip angles are thigh to pelvis)
+  double cadence_spm = 100.0;      // steps per minute
+  double step_length_m = 0.55;     // along the walking direction
+  double step_width_m = 0.12;      // between the ankle centres
+  double stance_fraction = 0.62;   // of the gait cycle (toe-off at 62 %, Perry)
+  bool stationary = false;         // standing still: both feet flat, no steps
+  double trunk_flexion_deg = 0.0;  // forward lean of the trunk
+  // Anterior pelvic tilt, deg (Perry's hip angles are thigh to pelvis; labs report about 5-12):
+  // 6 puts the planted legs' hip extremes at the normative -10 and 32 deg.
+  double pelvic_tilt_deg = 6.0;
   double pelvic_obliquity_deg = 4.0;     // amplitude, swing side drops (REFERENCES: +-4-5 deg)
   double pelvic_rotation_deg = 4.0;      // amplitude, leading side forward at heel strike
   double trunk_lateral_lurch_deg = 0.0;  // trunk lean toward the stance side, amplitude

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 
 #include "sim/body/body_mesh.h"
@@ -18,10 +19,26 @@ namespace {
 // Sagittal joint angles over the gait cycle, % cycle : deg (Perry and Burnfield 2010; Winter 2009;
 // REFERENCES.md). 0 % = heel strike of the same leg; toe-off at 62 %.
 constexpr double kNormativeToeOff = 0.62;
-// Extra forward reach of the swing foot over the last fifth of swing, m (see swing_foot).
-constexpr double kTerminalReach = 0.006;
+// The pelvis's forward speed swings within a step by this share of its mean, fastest in double
+// support and slowest in mid single support (the inverted pendulum; about +-10 % in adults).
+constexpr double kPelvisSpeedSwing = 0.08;
+// Downward speed of the heel at contact, m/s, and the share of swing over which the foot is brought
+// to its contact velocity (forward at the pelvis's speed, see swing_foot).
+constexpr double kHeelContactSpeed = 0.25;
+constexpr double kContactShare = 0.25;
 // Swing toe clearance kept for a leg with a stiff knee, m (the toe nearly drags).
 constexpr double kStiffKneeClearance = 0.003;
+// Most the swing ankle dorsiflexes to clear the toe, rad.
+constexpr double kClearanceDorsiflexion = 10.0 * std::numbers::pi / 180.0;
+// Least knee flexion the pelvis height is solved for (the normative 3 deg leaves the leg a
+// fraction of a millimetre short of full stretch).
+constexpr double kMinStanceKnee = 4.0 * std::numbers::pi / 180.0;
+// Share of the step by which the landing foot is ahead of the pelvis at heel strike (the
+// normative sagittal curves give 0.38 at 1.2 m/s).
+constexpr double kLeadShare = 0.36;
+constexpr double kHipWeight = 0.0;
+// Samples of a stance's heel-rise table (heel off to toe-off).
+constexpr int kPitchSamples = 33;
 
 PeriodicCurve normative_hip() {
   return PeriodicCurve::from_percent(
@@ -40,6 +57,16 @@ double smoothstep(double u) {
   u = std::clamp(u, 0.0, 1.0);
   return u * u * (3.0 - 2.0 * u);
 }
+
+// Cubic Hermite on [0, 1] from (p0, slope m0) to (p1, m1), slopes per unit of u.
+double hermite(double u, double p0, double m0, double p1, double m1) {
+  const double u2 = u * u, u3 = u2 * u;
+  return (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * m0 + (-2 * u3 + 3 * u2) * p1 +
+         (u3 - u2) * m1;
+}
+
+// R = Ry(a) Rx(b) Rz(c): the Ry angle a (as sim/motion/joint_angles.cc reads sagittal angles).
+double sagittal_angle(const Eigen::Matrix3d& R) { return std::atan2(R(0, 2), R(2, 2)); }
 
 Eigen::Matrix3d rot_x(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).matrix(); }
 Eigen::Matrix3d rot_y(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).matrix(); }
@@ -80,6 +107,8 @@ WalkingGait::WalkingGait(BodyModel body, const WalkingGaitParams& params)
   toe_radius_ = contact.toe_radius;
   p_FHeelBall_ = contact.p_FHeelBall;
   p_FToeBall_ = contact.p_FToeBall;
+  p_FHeel_ = body_.skeleton.p_SJ[static_cast<size_t>(index(Joint::kHeelL))];
+  p_FToe_ = body_.skeleton.p_SJ[static_cast<size_t>(index(Joint::kToeL))];
   grip_in_hand_ = {hand_grip_centre(body_, Side::kLeft), hand_grip_centre(body_, Side::kRight)};
   stride_s_ = 120.0 / params_.shape.cadence_spm;
   plan_steps();
@@ -95,6 +124,13 @@ double WalkingGait::warp(int /*side*/, double phase) const {
   const double s = params_.shape.stance_fraction;
   if (phase <= s) return kNormativeToeOff * phase / s;
   return kNormativeToeOff + (1.0 - kNormativeToeOff) * (phase - s) / (1.0 - s);
+}
+
+int WalkingGait::step_at(double t) const {
+  auto it =
+      std::upper_bound(steps_.begin(), steps_.end(), t,
+                       [](double value, const PlannedStep& s) { return value < s.t_heel_strike; });
+  return std::max(0, static_cast<int>(it - steps_.begin()) - 1);
 }
 
 int WalkingGait::current_step(int side, double t) const {
@@ -219,6 +255,11 @@ WalkingGait::LegTemplate WalkingGait::leg_template(int side, double phase, doubl
   leg.p_PAnkle = leg.p_PKnee + R_shank * Eigen::Vector3d(0, 0, -shank);
   // The foot level across (adduction undone), pitched by the sagittal chain.
   leg.R_PFoot = rot_y(-hip + knee - ankle);
+  leg.hip = hip;
+  leg.knee = knee;
+  leg.ankle = ankle;
+  leg.circumduction_m =
+      std::max(vertical, 0.2) * std::sin(deg_to_rad(shape.circumduction_deg) * bump);
   return leg;
 }
 
@@ -261,37 +302,27 @@ Eigen::Vector3d WalkingGait::flat_ankle_from_landing(const FootPose& landing, do
   return flat;
 }
 
-double WalkingGait::stance_pitch(int k, double t) const {
+double WalkingGait::early_stance_pitch(int k, double t) const {
+  // From the landing pitch to the mid-stance pitch (flat, or toe up for heel walking) by the end
+  // of loading response (~10 % of the cycle).
   const PlannedStep& step = steps_[static_cast<size_t>(k)];
   const GaitShape& g = params_.shape;
-  const double s = g.stance_fraction;
-  const double phase = stride_phase(k, t);
   const double mid = deg_to_rad(g.legs[static_cast<size_t>(step.side)].stance_heel_pitch_deg);
-  const double flat_at = 0.10 * s / kNormativeToeOff;  // end of loading response (~10 %)
-  const double heel_off = 0.5 * s;                     // heel rise (~31 %, Perry)
-  if (phase < flat_at) {
-    return step.landing_pitch + (mid - step.landing_pitch) * smoothstep(phase / flat_at);
-  }
-  if (phase < heel_off) return mid;
-  // Heel rise, up to the pitch found for the other foot's heel strike, then on to toe-off at the
-  // template's own pitch.
-  const size_t next = static_cast<size_t>(k) + 1;
-  const double contralateral =
-      next < steps_.size() ? stride_phase(k, steps_[next].t_heel_strike) : 0.5;
-  const double at_contact = std::min(step.contralateral_pitch, mid);
-  if (phase < contralateral) {
-    const double u = (phase - heel_off) / std::max(contralateral - heel_off, 1e-6);
-    return mid + (at_contact - mid) * u * u;
-  }
+  const double flat_at = 0.10 * g.stance_fraction / kNormativeToeOff;
+  return step.landing_pitch + (mid - step.landing_pitch) * smoothstep(stride_phase(k, t) / flat_at);
+}
+
+double WalkingGait::stance_pitch(int k, double t) const {
+  const PlannedStep& step = steps_[static_cast<size_t>(k)];
+  if (t < step.t_heel_off || step.pitch_table.empty()) return early_stance_pitch(k, t);
+  // Heel rise, as solved at planning.
   const double u =
-      std::clamp((phase - contralateral) / std::max(s - contralateral, 1e-6), 0.0, 1.0);
-  const double slope_in =
-      2.0 * (at_contact - mid) / std::max(contralateral - heel_off, 1e-6) * (s - contralateral);
-  // Cubic Hermite from (at_contact, slope_in) to (toe_off_pitch, end slope = chord).
-  const double chord = step.toe_off_pitch - at_contact;
-  const double h00 = 2 * u * u * u - 3 * u * u + 1, h10 = u * u * u - 2 * u * u + u;
-  const double h01 = -2 * u * u * u + 3 * u * u, h11 = u * u * u - u * u;
-  return h00 * at_contact + h10 * slope_in + h01 * step.toe_off_pitch + h11 * chord;
+      std::clamp((t - step.t_heel_off) / (step.t_toe_off - step.t_heel_off), 0.0, 1.0) *
+      (kPitchSamples - 1);
+  const int i = std::min(static_cast<int>(u), kPitchSamples - 2);
+  const double f = u - i;
+  return (1.0 - f) * step.pitch_table[static_cast<size_t>(i)] +
+         f * step.pitch_table[static_cast<size_t>(i) + 1];
 }
 
 WalkingGait::FootPose WalkingGait::template_foot(double t, int side) const {
@@ -316,46 +347,59 @@ WalkingGait::FootPose WalkingGait::swing_foot(int side, double t, int k) const {
   const double t_on = next_index < steps_.size() ? steps_[next_index].t_heel_strike
                                                  : last.t_heel_strike + stride_s_;
   const double u = std::clamp((t - t_off) / (t_on - t_off), 0.0, 1.0);
-  FootPose foot = template_foot(t, side);
+  const int cs = current_step(side, t);
+  const LegTemplate leg =
+      leg_template(side, stride_phase(cs, t), hip_scale_at(t), half_width_at(t));
+  const Eigen::Matrix3d R_WP = pelvis_rotation(t);
+  FootPose foot;
+  foot.ankle = pelvis_position(t) + R_WP * leg.p_PAnkle;
+  const Eigen::Vector3d x = R_WP * leg.R_PFoot.col(0);
+  foot.pitch = std::atan2(x.z(), std::hypot(x.x(), x.y()));
 
-  // Lift-off: start from the planted pose at toe-off and hand over to the template.
-  const bool stiff = params_.shape.legs[static_cast<size_t>(side)].swing_knee_scale < 0.9;
+  // Forward and up, the template relative to the pelvis; lift-off starts from the planted pose at
+  // toe-off and touch-down ends on the planned landing pose, each offset blended in over a part
+  // of the swing.
   const double w_off = 1.0 - smoothstep(u / 0.4);
-  if (w_off > 0.0) {
-    const FootPose raw = template_foot(t_off, side);
-    const FootPose planted = planted_pose(k, stance_pitch(k, t_off));
-    foot.ankle += w_off * (planted.ankle - raw.ankle);
-    foot.pitch += w_off * (planted.pitch - raw.pitch);
+  const double w_on = next_index < steps_.size() ? smoothstep((u - 0.5) / 0.5) : 0.0;
+  foot.ankle += w_off * last.lift_offset + w_on * last.touch_offset;
+  foot.pitch += w_off * last.lift_pitch_offset + w_on * last.touch_pitch_offset;
+  // Across, from the lifted foot's line to the landing foot's, bowed out by circumduction.
+  const double y_off = last.flat_ankle.y();
+  const double y_on = next_index < steps_.size() ? steps_[next_index].flat_ankle.y() : y_off;
+  foot.ankle.y() = y_off + smoothstep(u) * (y_on - y_off) + side_sign(side) * leg.circumduction_m;
+  // Contact: over the last part of swing the foot is held back a little and brought in with the
+  // velocity planned for contact (forward at least at the pelvis's speed, down at
+  // kHeelContactSpeed), so the heel's most forward position relative to the pelvis and its
+  // contact coincide (Zeni et al. 2008). rho(1) = 0 with rho'(1) = 1 per second, rho <= 0.
+  const double window = kContactShare * (t_on - t_off);
+  const double sc = (t - (t_on - window)) / window;
+  if (sc > 0.0 && sc < 1.0) {
+    const double rho = window * (sc * sc * sc - sc * sc);
+    foot.ankle += Eigen::Vector3d(last.contact_dvx * rho, 0.0, last.contact_dvz * rho);
   }
-  // Touch-down: at heel strike the foot has its landing pitch, its half step width (plus any path
-  // sway) and its ball exactly on the floor.
-  const double w_on = smoothstep((u - 0.5) / 0.5);
-  if (w_on > 0.0 && next_index < steps_.size()) {
-    const PlannedStep& next = steps_[next_index];
-    FootPose raw = template_foot(t_on, side);
-    FootPose target = raw;
-    target.pitch = next.landing_pitch;
-    target.ankle.y() = sway_y(raw.ankle.x()) + side_sign(side) * 0.5 * next.step_width_m;
-    const bool on_heel = target.pitch >= 0.0;
-    const Eigen::Vector3d& ball = on_heel ? p_FHeelBall_ : p_FToeBall_;
-    const double radius = on_heel ? heel_radius_ : toe_radius_;
-    target.ankle.z() += radius - (target.ankle + foot_rotation(target) * ball).z();
-    foot.ankle += w_on * (target.ankle - raw.ankle);
-    foot.pitch += w_on * (target.pitch - raw.pitch);
+  // Lift-off likewise: the toe leaves forward faster than the pelvis, so its most backward
+  // position relative to the pelvis falls at toe-off. sigma(0) = 0, sigma'(0) = 1, sigma >= 0.
+  const double so = (t - t_off) / window;
+  if (so > 0.0 && so < 1.0) {
+    foot.ankle.x() += last.lift_dvx * window * so * (1.0 - so) * (1.0 - so);
   }
-  // Terminal swing: the foot keeps reaching forward into heel strike, so the heel's most forward
-  // position relative to the pelvis falls at contact, as Zeni et al. 2008 rely on (the normative
-  // hip curve alone peaks at 85 % and draws the heel back before contact).
-  const double reach = std::clamp((u - 0.8) / 0.2, 0.0, 1.0);
-  foot.ankle += rot_z(foot.yaw) * Eigen::Vector3d(kTerminalReach * reach * reach, 0, 0);
   // Toe clearance: mid-swing, the lowest point of the foot stays above the minimum clearance.
-  const double window = smoothstep(u / 0.2) * smoothstep((1.0 - u) / 0.2);
-  if (window > 0.0) {
-    const Pose X = make_pose(foot.ankle, foot_rotation(foot));
+  const double guard = smoothstep(u / 0.2) * smoothstep((1.0 - u) / 0.2);
+  if (guard > 0.0) {
     // A stiff knee cannot lift the foot: that leg clears by circumduction and hip hiking, and
     // the guard only keeps its toe from dragging.
-    const double wanted = stiff ? kStiffKneeClearance : params_.shape.min_toe_clearance_m;
-    const double lift = wanted * window - foot_clearance(X);
+    const bool stiff = params_.shape.legs[static_cast<size_t>(side)].swing_knee_scale < 0.9;
+    const double wanted = (stiff ? kStiffKneeClearance : params_.shape.min_toe_clearance_m) * guard;
+    // The ankle dorsiflexes first, raising the toe (up to kClearanceDorsiflexion), and the leg
+    // lifts the rest.
+    const Eigen::Matrix3d R = foot_rotation(foot);
+    const double toe = (foot.ankle + R * p_FToeBall_).z() - toe_radius_;
+    const double heel = (foot.ankle + R * p_FHeelBall_).z() - heel_radius_;
+    if (toe < wanted && toe <= heel) {
+      foot.pitch += std::min((wanted - toe) / std::max(p_FToeBall_.x(), 0.05),
+                             kClearanceDorsiflexion * guard);
+    }
+    const double lift = wanted - foot_clearance(make_pose(foot.ankle, foot_rotation(foot)));
     if (lift > 0.0) foot.ankle.z() += lift;
   }
   return foot;
@@ -369,36 +413,244 @@ WalkingGait::FootPose WalkingGait::foot_at(int side, double t) const {
 }
 
 Eigen::Vector3d WalkingGait::pelvis_from_plant(int k, double t) const {
+  // Standing only: the pelvis over a flat foot with the leg's template posture.
   const PlannedStep& step = steps_[static_cast<size_t>(k)];
-  const double pitch = params_.shape.stationary ? 0.0 : stance_pitch(k, t);
-  const FootPose planted = planted_pose(k, pitch);
-  const double phase = params_.shape.stationary ? 0.3 : stride_phase(k, t);
-  const LegTemplate leg = leg_template(step.side, phase, hip_scale_at(t), half_width_at(t));
+  const FootPose planted = planted_pose(k, 0.0);
+  const LegTemplate leg = leg_template(step.side, 0.3, hip_scale_at(t), half_width_at(t));
   return planted.ankle - pelvis_rotation(t) * leg.p_PAnkle;
+}
+
+double WalkingGait::pelvis_x(double t) const {
+  // Through the heel-strike positions by a Catmull-Rom spline (steady progression), with a
+  // within-step speed swing: fastest at heel strike, slowest in mid single support.
+  const int n = static_cast<int>(steps_.size());
+  const int k = std::min(step_at(t), n - 2);
+  const PlannedStep& a = steps_[static_cast<size_t>(k)];
+  const PlannedStep& b = steps_[static_cast<size_t>(k) + 1];
+  const double span = b.t_heel_strike - a.t_heel_strike;
+  auto slope = [this, n](int j) {
+    const PlannedStep& p = steps_[static_cast<size_t>(std::max(j - 1, 0))];
+    const PlannedStep& q = steps_[static_cast<size_t>(std::min(j + 1, n - 1))];
+    return (q.pelvis_x - p.pelvis_x) / (q.t_heel_strike - p.t_heel_strike);
+  };
+  const double u = (t - a.t_heel_strike) / span;
+  const double swing = kPelvisSpeedSwing * (b.pelvis_x - a.pelvis_x) / (2.0 * kPi);
+  return hermite(u, a.pelvis_x, span * slope(k), b.pelvis_x, span * slope(k + 1)) +
+         swing * std::sin(2.0 * kPi * u);
+}
+
+double WalkingGait::pelvis_y(double t, const Eigen::Matrix3d& /*R_WP*/) const {
+  // Toward the stance foot, most at mid single support (about +-2 cm for a 0.12 m step width),
+  // about the path's midline.
+  const double x = pelvis_x(t);
+  const double amplitude = 0.2 * half_width_at(t) * 2.0;
+  return sway_y(x) + amplitude * std::sin(2.0 * kPi * (phase_left(t) - 0.05));
+}
+
+double WalkingGait::reach_height(int side, double x, double y, const Eigen::Matrix3d& R_WP,
+                                 const Eigen::Vector3d& ankle, double knee) const {
+  const SkeletonModel& sk = body_.skeleton;
+  const Segment thigh = seg(Segment::kThighL, Segment::kThighR, side);
+  const double a = sk.length_m[static_cast<size_t>(index(thigh))];
+  const double b =
+      sk.length_m[static_cast<size_t>(index(seg(Segment::kShankL, Segment::kShankR, side)))];
+  const Eigen::Vector3d hip = R_WP * sk.p_PS[static_cast<size_t>(index(thigh))];
+  const double dx = x + hip.x() - ankle.x();
+  const double dy = y + hip.y() - ankle.y();
+  const double length2 = a * a + b * b + 2.0 * a * b * std::cos(knee);
+  return ankle.z() - hip.z() + std::sqrt(std::max(length2 - dx * dx - dy * dy, 0.01));
+}
+
+double WalkingGait::stance_height(int k, double t, double x, double y,
+                                  const Eigen::Matrix3d& R_WP) const {
+  // The height at which stance leg k, its foot at its early-stance pitch, has its template knee.
+  const PlannedStep& s = steps_[static_cast<size_t>(k)];
+  const FootPose planted = planted_pose(k, early_stance_pitch(k, t));
+  const LegTemplate leg =
+      leg_template(s.side, stride_phase(k, t), hip_scale_at(t), half_width_at(t));
+  return reach_height(s.side, x, y, R_WP, planted.ankle, std::max(leg.knee, kMinStanceKnee));
 }
 
 Eigen::Vector3d WalkingGait::pelvis_position(double t) const {
   if (params_.shape.stationary) return 0.5 * (pelvis_from_plant(0, t) + pelvis_from_plant(1, t));
-  auto it =
-      std::upper_bound(steps_.begin(), steps_.end(), t,
-                       [](double value, const PlannedStep& s) { return value < s.t_heel_strike; });
-  const int k = std::max(0, static_cast<int>(it - steps_.begin()) - 1);
-  if (k >= 1) {
-    const PlannedStep& trailing = steps_[static_cast<size_t>(k) - 1];
-    if (t < trailing.t_toe_off) {
-      // Double support: hand the pelvis over from the trailing foot to the leading one early
-      // in loading response. At heel strike the two agree in height (the trailing heel rise is
-      // solved for it), so the hand-over only smooths the small lateral difference; after it the
-      // trailing leg follows its planted foot by IK through pre-swing.
-      const double t_on = steps_[static_cast<size_t>(k)].t_heel_strike;
-      const double handover = std::min(0.25 * (trailing.t_toe_off - t_on), 0.05);
-      const double w = smoothstep((t - t_on) / handover);
-      const Eigen::Vector3d from_trailing = pelvis_from_plant(k - 1, t);
-      if (w <= 0.0) return from_trailing;
-      return (1.0 - w) * from_trailing + w * pelvis_from_plant(k, t);
-    }
+  const Eigen::Matrix3d R_WP = pelvis_rotation(t);
+  const double x = pelvis_x(t);
+  const double y = pelvis_y(t, R_WP);
+  // Height: the leading stance leg's, from its heel strike to its heel off; then on to the next
+  // heel strike's (the heel rise lets the trailing leg keep up).
+  const int k = step_at(t);
+  const PlannedStep& s = steps_[static_cast<size_t>(k)];
+  if (t < s.t_heel_off || static_cast<size_t>(k) + 1 >= steps_.size()) {
+    // The pelvis comes down to heel strike level and leaves it gently through loading response;
+    // never above the stance leg's height (that would stretch it).
+    const double stance = stance_height(k, t, x, y, R_WP);
+    const double w = smoothstep((t - s.t_heel_strike) / (s.t_heel_off - s.t_heel_strike));
+    return {x, y, std::min(stance, (1.0 - w) * s.z_strike + w * stance)};
   }
-  return pelvis_from_plant(k, t);
+  const PlannedStep& next = steps_[static_cast<size_t>(k) + 1];
+  const double span = next.t_heel_strike - s.t_heel_off;
+  const double u = (t - s.t_heel_off) / span;
+  return {
+      x, y,
+      hermite(u, s.z_heel_off, span * s.z_heel_off_rate, next.z_strike, span * next.z_strike_rate)};
+}
+
+WalkingGait::LegSolution WalkingGait::solve_leg(int side, const Pose& X_WP, const LegTemplate& leg,
+                                                const FootPose& foot) const {
+  const SkeletonModel& sk = body_.skeleton;
+  const Segment thigh = seg(Segment::kThighL, Segment::kThighR, side);
+  const Segment shank = seg(Segment::kShankL, Segment::kShankR, side);
+  const Eigen::Vector3d p_PHip = sk.p_PS[static_cast<size_t>(index(thigh))];
+  const Eigen::Vector3d hip = X_WP * p_PHip;
+  const Eigen::Vector3d knee_hint = X_WP.linear() * (leg.p_PKnee - p_PHip);
+  const Eigen::Vector3d forward = rot_z(foot.yaw) * Eigen::Vector3d::UnitX();
+  const double a = sk.length_m[static_cast<size_t>(index(thigh))];
+  const double b = sk.length_m[static_cast<size_t>(index(shank))];
+  const TwoLinkSolution ik =
+      solve_two_link(hip, foot.ankle, a, b, knee_hint.normalized() + 0.2 * forward,
+                     rot_z(foot.yaw) * Eigen::Vector3d::UnitY());
+  LegSolution out;
+  out.R_WThigh = ik.R_W1;
+  out.R_WShank = ik.R_W2;
+  out.R_WFoot = foot_rotation(foot);
+  out.hip = -sagittal_angle(X_WP.linear().transpose() * ik.R_W1);
+  out.knee = sagittal_angle(ik.R_W1.transpose() * ik.R_W2);
+  out.ankle = -sagittal_angle(ik.R_W2.transpose() * out.R_WFoot);
+  out.stretch = std::max(0.0, (foot.ankle - hip).norm() - (a + b));
+  return out;
+}
+
+void WalkingGait::plan_pitch_table(size_t k) {
+  // Heel rise of stance k, from its heel off to its toe-off: until the other foot strikes, the
+  // pitch at which the leg has its template knee under the planned pelvis; through double
+  // support, a blend of that with the pitch giving the template ankle, all the ankle at toe-off.
+  PlannedStep& s = steps_[k];
+  const GaitShape& g = params_.shape;
+  const double mid = deg_to_rad(g.legs[static_cast<size_t>(s.side)].stance_heel_pitch_deg);
+  const double t_strike = steps_[k + 1].t_heel_strike;
+  constexpr double kLowest = -1.4;  // rad: nearly on the tips of the toes
+  s.pitch_table.assign(kPitchSamples, mid);
+  double previous = mid;
+  for (int i = 0; i < kPitchSamples; ++i) {
+    const double t = s.t_heel_off + (s.t_toe_off - s.t_heel_off) * i / (kPitchSamples - 1);
+    const Pose X_WP = make_pose(pelvis_position(t), pelvis_rotation(t));
+    const LegTemplate leg = leg_template(s.side, stride_phase(static_cast<int>(k), t),
+                                         hip_scale_at(t), half_width_at(t));
+    // Weights: the hip comes in after heel off, the ankle through double support.
+    const double w = t <= t_strike ? 0.0 : smoothstep((t - t_strike) / (s.t_toe_off - t_strike));
+    const double w_hip =
+        smoothstep((t - s.t_heel_off) / (0.5 * (t_strike - s.t_heel_off))) * (1.0 - w);
+    auto cost = [&](double pitch) {
+      const LegSolution sol =
+          solve_leg(s.side, X_WP, leg, planted_pose(static_cast<int>(k), pitch));
+      const double dh = sol.hip - leg.hip;
+      const double dk = sol.knee - std::max(leg.knee, kMinStanceKnee);
+      const double da = sol.ankle - leg.ankle;
+      return kHipWeight * w_hip * dh * dh + (1.0 - 0.7 * w) * dk * dk + w * da * da +
+             1e4 * sol.stretch * sol.stretch;
+    };
+    // Near the last sample's pitch (the heel rises smoothly): a scan, then golden section.
+    double lo = std::max(kLowest, previous - 0.3), hi = std::min(mid, previous + 0.15);
+    constexpr int kScan = 12;
+    double best = previous, best_cost = std::numeric_limits<double>::infinity();
+    for (int j = 0; j <= kScan; ++j) {
+      const double p = lo + (hi - lo) * j / kScan;
+      const double c = cost(p);
+      if (c < best_cost) {
+        best_cost = c;
+        best = p;
+      }
+    }
+    const double step = (hi - lo) / kScan;
+    double a = std::max(lo, best - step), b = std::min(hi, best + step);
+    constexpr double kGolden = 0.6180339887498949;
+    double x1 = b - kGolden * (b - a), x2 = a + kGolden * (b - a);
+    double c1 = cost(x1), c2 = cost(x2);
+    for (int j = 0; j < 24; ++j) {
+      if (c1 < c2) {
+        b = x2;
+        x2 = x1;
+        c2 = c1;
+        x1 = b - kGolden * (b - a);
+        c1 = cost(x1);
+      } else {
+        a = x1;
+        x1 = x2;
+        c1 = c2;
+        x2 = a + kGolden * (b - a);
+        c2 = cost(x2);
+      }
+    }
+    previous = 0.5 * (a + b);
+    s.pitch_table[static_cast<size_t>(i)] = previous;
+  }
+}
+
+void WalkingGait::plan_swing(size_t k) {
+  // Offsets of the swing after stance k from its template at lift-off and touch-down, then the
+  // velocity added at contact.
+  PlannedStep& s = steps_[k];
+  s.lift_offset.setZero();
+  s.touch_offset.setZero();
+  s.lift_pitch_offset = s.touch_pitch_offset = 0.0;
+  s.contact_dvx = s.contact_dvz = s.lift_dvx = 0.0;
+  const int kk = static_cast<int>(k);
+  const FootPose raw_off = swing_foot(s.side, s.t_toe_off, kk);
+  const FootPose planted = planted_pose(kk, stance_pitch(kk, s.t_toe_off));
+  s.lift_offset = planted.ankle - raw_off.ankle;
+  s.lift_offset.y() = 0.0;
+  s.lift_pitch_offset = planted.pitch - raw_off.pitch;
+  // Lift-off: add forward speed until the toe's position relative to the pelvis is lowest at
+  // toe-off over the next 0.15 s.
+  auto toe_relative = [&](double t) {
+    const FootPose f = swing_foot(s.side, t, kk);
+    return (f.ankle + foot_rotation(f) * p_FToe_).x() - pelvis_x(t);
+  };
+  for (int iteration = 0; iteration < 12; ++iteration) {
+    const double at_off = toe_relative(s.t_toe_off);
+    bool lowest_at_off = true;
+    for (double t = s.t_toe_off + 0.002; t < s.t_toe_off + 0.15; t += 0.002) {
+      if (toe_relative(t) <= at_off) {
+        lowest_at_off = false;
+        break;
+      }
+    }
+    if (lowest_at_off) break;
+    s.lift_dvx = 1.25 * s.lift_dvx + 0.05;
+  }
+  if (k + 2 >= steps_.size()) return;
+  const PlannedStep& next = steps_[k + 2];
+  const double t_on = next.t_heel_strike;
+  const FootPose raw_on = swing_foot(s.side, t_on, kk);
+  const FootPose landing = planted_pose(static_cast<int>(k) + 2, next.landing_pitch);
+  s.touch_offset = landing.ankle - raw_on.ankle;
+  s.touch_offset.y() = 0.0;
+  s.touch_pitch_offset = landing.pitch - raw_on.pitch;
+  // Heel and pelvis velocities just before contact.
+  constexpr double dt = 1e-4;
+  auto heel = [&](double t) {
+    const FootPose f = swing_foot(s.side, t, kk);
+    return Eigen::Vector3d(f.ankle + foot_rotation(f) * p_FHeel_);
+  };
+  const Eigen::Vector3d v_heel = (heel(t_on) - heel(t_on - dt)) / dt;
+  const double v_pelvis = (pelvis_x(t_on) - pelvis_x(t_on - dt)) / dt;
+  s.contact_dvz = std::min(0.0, -kHeelContactSpeed - v_heel.z());
+  // Forward: at least the pelvis's speed at contact, and more until the heel's position relative
+  // to the pelvis is highest at contact over the last 0.15 s.
+  s.contact_dvx = std::max(0.0, 1.1 * v_pelvis - v_heel.x());
+  auto relative = [&](double t) { return heel(t).x() - pelvis_x(t); };
+  for (int iteration = 0; iteration < 12; ++iteration) {
+    const double at_contact = relative(t_on);
+    bool peak_at_contact = true;
+    for (double t = t_on - 0.002; t > t_on - 0.15 && t > s.t_toe_off; t -= 0.002) {
+      if (relative(t) >= at_contact) {
+        peak_at_contact = false;
+        break;
+      }
+    }
+    if (peak_at_contact) break;
+    s.contact_dvx = 1.25 * s.contact_dvx + 0.05;
+  }
 }
 
 void WalkingGait::plan_steps() {
@@ -429,15 +681,17 @@ void WalkingGait::plan_steps() {
   for (size_t k = 0; k < steps_.size(); ++k) {
     const double end =
         k + 2 < steps_.size() ? steps_[k + 2].t_heel_strike : steps_[k].t_heel_strike + stride_s_;
-    steps_[k].t_toe_off =
-        steps_[k].t_heel_strike + g.stance_fraction * (end - steps_[k].t_heel_strike);
+    const double stride = end - steps_[k].t_heel_strike;
+    steps_[k].t_toe_off = steps_[k].t_heel_strike + g.stance_fraction * stride;
+    // Heel off at about 31 % of the cycle (Perry), half the stance.
+    steps_[k].t_heel_off = steps_[k].t_heel_strike + 0.5 * g.stance_fraction * stride;
   }
+  const double flat_z = -p_FHeelBall_.z() + heel_radius_;
   if (g.stationary) {
     for (size_t k = 0; k < steps_.size(); ++k) {
       steps_[k].t_heel_strike = -1.0 - static_cast<double>(k);
-      steps_[k].t_toe_off = std::numeric_limits<double>::infinity();
-      steps_[k].flat_ankle = {0.0, side_sign(steps_[k].side) * 0.5 * g.step_width_m,
-                              -p_FHeelBall_.z() + heel_radius_};
+      steps_[k].t_heel_off = steps_[k].t_toe_off = std::numeric_limits<double>::infinity();
+      steps_[k].flat_ankle = {0.0, side_sign(steps_[k].side) * 0.5 * g.step_width_m, flat_z};
     }
     std::swap(steps_[0], steps_[1]);
     x_offset_ = params_.start_x_m - params_.subject_distance_m * (params_.holds_rollator ? 1 : 0);
@@ -445,79 +699,73 @@ void WalkingGait::plan_steps() {
     return;
   }
 
-  // The pitch of the template foot at a time, for landing and toe-off pitches.
-  auto template_pitch = [this](int leg_side, double phase, double h, double half_width, double at) {
+  // The template foot relative to the pelvis, and the flat ankle it implies.
+  auto template_flat_x = [this](int leg_side, double phase, double h, double half_width, double at,
+                                double pitch_scale, double pitch_add) {
+    const Eigen::Matrix3d R = pelvis_rotation(at);
     const LegTemplate leg = leg_template(leg_side, phase, h, half_width);
-    const Eigen::Vector3d x = pelvis_rotation(at) * leg.R_PFoot.col(0);
-    return std::atan2(x.z(), std::hypot(x.x(), x.y()));
+    const Eigen::Vector3d x = R * leg.R_PFoot.col(0);
+    FootPose f;
+    f.ankle = R * leg.p_PAnkle;
+    const double template_pitch = std::atan2(x.z(), std::hypot(x.x(), x.y()));
+    const double pitch = pitch_scale * template_pitch + pitch_add;
+    return std::make_pair(flat_ankle_from_landing(f, pitch).x(), pitch);
   };
-  auto finish_step = [&](size_t k, double h) {
+  // Footprints where planned. At heel strike the pelvis is kLeadShare of the step behind the
+  // landing foot (the normative leading hip of 30 deg and trailing hip of -10 deg put it there);
+  // each step's hip excursion is found by bisection so that its template lands there.
+  for (size_t k = 0; k < steps_.size(); ++k) {
     PlannedStep& s = steps_[k];
-    s.hip_scale = h;
+    s.flat_ankle = {k == 0 ? 0.0 : steps_[k - 1].flat_ankle.x() + s.step_length_m, 0.0, flat_z};
     const LegShape& shape = g.legs[static_cast<size_t>(s.side)];
-    s.landing_pitch = shape.landing_pitch_scale *
-                          template_pitch(s.side, 0.0, h, 0.5 * s.step_width_m, s.t_heel_strike) +
-                      deg_to_rad(shape.landing_pitch_add_deg);
-    s.toe_off_pitch =
-        template_pitch(s.side, g.stance_fraction, h, 0.5 * s.step_width_m, s.t_toe_off);
-  };
-
-  // The first foot is placed by hand; every later one lands where its swing takes it, with the
-  // hip excursion found by bisection so the step has its planned length.
-  const double nominal_h = std::clamp(g.step_length_m / (0.40 * body_.params.height_m), 0.2, 1.6);
-  steps_[0].flat_ankle = {0.0, side_sign(steps_[0].side) * 0.5 * steps_[0].step_width_m,
-                          -p_FHeelBall_.z() + heel_radius_};
-  finish_step(0, nominal_h);
-  for (size_t k = 1; k < steps_.size(); ++k) {
-    PlannedStep& s = steps_[k];
-    PlannedStep& trailing = steps_[k - 1];
-    const double target = trailing.flat_ankle.x() + s.step_length_m;
-    // How far the landing heel is above the floor at heel strike, before the touch-down
-    // correction: zero when the trailing foot's heel rise fits the two legs' templates.
-    auto landing_gap = [&]() {
-      const FootPose raw = template_foot(s.t_heel_strike, s.side);
-      FootPose at_pitch = raw;
-      at_pitch.pitch = s.landing_pitch;
-      const bool on_heel = at_pitch.pitch >= 0.0;
-      const Eigen::Vector3d& ball = on_heel ? p_FHeelBall_ : p_FToeBall_;
-      const double radius = on_heel ? heel_radius_ : toe_radius_;
-      return (at_pitch.ankle + foot_rotation(at_pitch) * ball).z() - radius;
-    };
-    auto landing_x = [&](double h) {
-      finish_step(k, h);
-      // The trailing foot's pitch at this heel strike: more heel rise lifts the pelvis.
-      const double mid =
-          deg_to_rad(g.legs[static_cast<size_t>(trailing.side)].stance_heel_pitch_deg);
-      double lo_p = -1.4, hi_p = mid;
-      trailing.contralateral_pitch = hi_p;
-      if (landing_gap() < 0.0) {
-        for (int i = 0; i < 32; ++i) {
-          trailing.contralateral_pitch = 0.5 * (lo_p + hi_p);
-          (landing_gap() < 0.0 ? hi_p : lo_p) = trailing.contralateral_pitch;
-        }
-        trailing.contralateral_pitch = 0.5 * (lo_p + hi_p);
-      }
-      // Only the part of the plan before this heel strike is used here.
-      const FootPose landing = k >= 2 ? swing_foot(s.side, s.t_heel_strike, static_cast<int>(k) - 2)
-                                      : template_foot(s.t_heel_strike, s.side);
-      s.flat_ankle = flat_ankle_from_landing(landing, s.landing_pitch);
-      return s.flat_ankle.x();
+    const double hw = 0.5 * s.step_width_m;
+    auto lead = [&](double h) {
+      return template_flat_x(s.side, 0.0, h, hw, s.t_heel_strike, shape.landing_pitch_scale,
+                             deg_to_rad(shape.landing_pitch_add_deg))
+          .first;
     };
     double lo = 0.05, hi = 2.5;
-    for (int i = 0; i < 32; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      if (landing_x(mid) < target)
-        lo = mid;
-      else
-        hi = mid;
+    for (int i = 0; i < 40; ++i) {
+      const double m = 0.5 * (lo + hi);
+      (lead(m) < kLeadShare * s.step_length_m ? lo : hi) = m;
     }
-    landing_x(0.5 * (lo + hi));
+    s.hip_scale = 0.5 * (lo + hi);
   }
-  // Shift the plan so the rollator (or, without one, the pelvis) starts at start_x_m.
-  const double pelvis_x0 = pelvis_position(0.0).x();
-  x_offset_ =
-      params_.start_x_m - (params_.holds_rollator ? params_.subject_distance_m : 0.0) - pelvis_x0;
-  for (auto& s : steps_) s.flat_ankle.x() += x_offset_;
+  // Landing pitches and pelvis positions need hip_scale_at, so come after all hip scales.
+  for (size_t k = 0; k < steps_.size(); ++k) {
+    PlannedStep& s = steps_[k];
+    const LegShape& shape = g.legs[static_cast<size_t>(s.side)];
+    const auto [lead_x, pitch] =
+        template_flat_x(s.side, 0.0, s.hip_scale, 0.5 * s.step_width_m, s.t_heel_strike,
+                        shape.landing_pitch_scale, deg_to_rad(shape.landing_pitch_add_deg));
+    s.landing_pitch = pitch;
+    s.pelvis_x = s.flat_ankle.x() - lead_x;
+  }
+  // Shift the plan so the rollator (or, without one, the pelvis) starts at start_x_m; then the
+  // feet across, about the path.
+  x_offset_ = params_.start_x_m - (params_.holds_rollator ? params_.subject_distance_m : 0.0) -
+              pelvis_x(0.0);
+  for (auto& s : steps_) {
+    s.flat_ankle.x() += x_offset_;
+    s.pelvis_x += x_offset_;
+    s.flat_ankle.y() = sway_y(s.flat_ankle.x()) + side_sign(s.side) * 0.5 * s.step_width_m;
+  }
+  // Pelvis heights at each heel strike and heel off, with their rates.
+  constexpr double dt = 1e-4;
+  auto height = [this](size_t k, double at) {
+    const Eigen::Matrix3d R = pelvis_rotation(at);
+    const double x = pelvis_x(at);
+    return stance_height(static_cast<int>(k), at, x, pelvis_y(at, R), R);
+  };
+  for (size_t k = 0; k < steps_.size(); ++k) {
+    PlannedStep& s = steps_[k];
+    s.z_strike = height(k, s.t_heel_strike);
+    s.z_strike_rate = 0.0;  // the lowest point, about (see pelvis_position)
+    s.z_heel_off = height(k, s.t_heel_off);
+    s.z_heel_off_rate = (s.z_heel_off - height(k, s.t_heel_off - dt)) / dt;
+  }
+  for (size_t k = 0; k + 1 < steps_.size(); ++k) plan_pitch_table(k);
+  for (size_t k = 0; k < steps_.size(); ++k) plan_swing(k);
 }
 
 void WalkingGait::evaluate(double t, MotionState& out) const {
@@ -540,18 +788,10 @@ void WalkingGait::evaluate(double t, MotionState& out) const {
     const int k = current_step(side, t);
     const LegTemplate leg = leg_template(side, g.stationary ? 0.3 : stride_phase(k, t),
                                          hip_scale_at(t), half_width_at(t));
-    const Eigen::Vector3d hip = q.X_WP * sk.p_PS[static_cast<size_t>(index(thigh))];
-    const Eigen::Vector3d knee_hint =
-        R_WP * (leg.p_PKnee - sk.p_PS[static_cast<size_t>(index(thigh))]);
-    const Eigen::Vector3d forward = rot_z(foot.yaw) * Eigen::Vector3d::UnitX();
-    const TwoLinkSolution ik = solve_two_link(
-        hip, foot.ankle, sk.length_m[static_cast<size_t>(index(thigh))],
-        sk.length_m[static_cast<size_t>(index(shank))], knee_hint.normalized() + 0.2 * forward,
-        rot_z(foot.yaw) * Eigen::Vector3d::UnitY());
-    const Eigen::Matrix3d R_WFoot = foot_rotation(foot);
-    rotation(thigh) = R_WP.transpose() * ik.R_W1;
-    rotation(shank) = ik.R_W1.transpose() * ik.R_W2;
-    rotation(foot_segment) = ik.R_W2.transpose() * R_WFoot;
+    const LegSolution sol = solve_leg(side, q.X_WP, leg, foot);
+    rotation(thigh) = R_WP.transpose() * sol.R_WThigh;
+    rotation(shank) = sol.R_WThigh.transpose() * sol.R_WShank;
+    rotation(foot_segment) = sol.R_WShank.transpose() * sol.R_WFoot;
   }
   // Trunk: leaning forward, counter-rotating against the pelvis, lurching toward the stance side.
   const double pelvis_yaw = std::atan2(R_WP(1, 0), R_WP(0, 0));

@@ -1,15 +1,22 @@
 #pragma once
 // Walking with planted feet. Normative sagittal curves (Perry and Burnfield 2010; Winter 2009, via
 // REFERENCES.md), time-warped so stance takes the shape's stance fraction and scaled so each step
-// is as long as planned, drive a "template" of each leg relative to the pelvis. The pelvis is then
-// placed so the stance leg's ankle sits on its planted foot (blended from one foot to the other
-// through double support); a planted foot rolls on its heel or its toe without sliding; the swing
-// foot follows its template with corrections that lift it off at toe-off and set it down exactly
-// at heel strike; and each leg is solved by analytic IK to its foot, so bones stay rigid and feet
-// neither skate nor sink. Arms hold the rollator handles by IK, or swing.
+// is as long as planned, drive a "template" of each leg relative to the pelvis.
 //
-// Steps are planned once at construction (times, lengths and widths with stride-to-stride
-// variability drawn from the run seed), so evaluate(t) is a pure function of t.
+// The pelvis rides a smooth planned path: forward through the heel-strike positions the templates
+// give (with a small within-step speed swing, fastest in double support), at the height where the
+// leading stance leg has its template knee flexion (the trailing foot's heel rise carries the
+// pelvis from mid-stance to the next heel strike). Feet are planted where planned; a planted foot
+// rolls on its heel or its toe without sliding, its heel rise solved at planning so the trailing
+// leg keeps its template knee (then, through double support, its template ankle); the swing foot
+// follows its template with corrections that lift it off at toe-off and bring it down at heel
+// strike still reaching forward (so the heel's most forward position relative to the pelvis falls
+// at contact, as Zeni et al. 2008 rely on); and each leg is solved by analytic IK to its foot, so
+// bones stay rigid and feet neither skate nor sink. Arms hold the rollator handles by IK, or swing.
+//
+// Steps are planned once at construction (times, footprints, pelvis path and heel-rise tables,
+// with stride-to-stride variability drawn from the run seed), so evaluate(t) is a pure function
+// of t.
 
 #include <array>
 #include <cstdint>
@@ -50,16 +57,27 @@ class WalkingGait final : public MotionModel {
   struct PlannedStep {
     int side = 0;
     double t_heel_strike = 0.0;
+    double t_heel_off = 0.0;     // of this foot: heel rise begins (about 31 % of the cycle)
     double t_toe_off = 0.0;      // of this foot, ending the stance that starts here
     double step_length_m = 0.0;  // planned, from the previous foot's flat position
     double step_width_m = 0.0;
     double hip_scale = 1.0;      // hip excursion scale found to give step_length_m
     double landing_pitch = 0.0;  // foot pitch at heel strike, rad, + toe up
-    double toe_off_pitch = 0.0;  // foot pitch at toe-off, rad
-    // Foot pitch when the other foot strikes: solved so the other heel lands on the floor with
-    // its template posture (how far the heel is up then is what the legs leave for it).
-    double contralateral_pitch = 0.0;
     Eigen::Vector3d flat_ankle = Eigen::Vector3d::Zero();  // ankle when this foot lies flat
+    double pelvis_x = 0.0;                                 // pelvis x at this heel strike, m
+    double z_strike = 0.0;                                 // pelvis height at this heel strike, m
+    double z_strike_rate = 0.0;                            // and its rate, m/s
+    double z_heel_off = 0.0;          // pelvis height at this foot's heel off, m
+    double z_heel_off_rate = 0.0;     // and its rate, m/s
+    std::vector<double> pitch_table;  // foot pitch from heel off to toe-off, uniform in time
+    // The swing that follows this stance: offsets of the foot from its template at lift-off and
+    // at touch-down, and the velocity added at contact (x forward, z up), m/s.
+    Eigen::Vector3d lift_offset = Eigen::Vector3d::Zero();
+    double lift_pitch_offset = 0.0;
+    Eigen::Vector3d touch_offset = Eigen::Vector3d::Zero();
+    double touch_pitch_offset = 0.0;
+    double contact_dvx = 0.0, contact_dvz = 0.0;
+    double lift_dvx = 0.0;  // velocity added at lift-off, forward, m/s
   };
   const std::vector<PlannedStep>& planned_steps() const { return steps_; }
   const GaitShape& shape() const { return params_.shape; }
@@ -78,10 +96,17 @@ class WalkingGait final : public MotionModel {
     Eigen::Vector3d p_PAnkle = Eigen::Vector3d::Zero();  // ankle in the pelvis frame
     Eigen::Matrix3d R_PFoot = Eigen::Matrix3d::Identity();
     Eigen::Vector3d p_PKnee = Eigen::Vector3d::Zero();
+    double hip = 0.0;              // flexion, rad
+    double knee = 0.0;             // flexion, rad
+    double ankle = 0.0;            // dorsiflexion, rad
+    double circumduction_m = 0.0;  // outward swing of the ankle by circumduction, m
   };
 
   void plan_steps();
+  void plan_pitch_table(size_t k);
+  void plan_swing(size_t k);
   double warp(int side, double phase) const;
+  int step_at(double t) const;  // the last heel strike at or before t (0 before the first)
   // The step whose stance (heel strike to toe-off) or following swing contains t, for `side`.
   int current_step(int side, double t) const;
   double stride_phase(int step, double t) const;
@@ -90,16 +115,27 @@ class WalkingGait final : public MotionModel {
   double phase_left(double t) const;
   Eigen::Matrix3d pelvis_rotation(double t) const;
   LegTemplate leg_template(int side, double phase, double hip_scale, double half_width) const;
+  double early_stance_pitch(int step, double t) const;
   double stance_pitch(int step, double t) const;
-  double template_pitch_at_toe_off(int step) const;
   FootPose planted_pose(int step, double pitch) const;
   FootPose template_foot(double t, int side) const;
   FootPose swing_foot(int side, double t, int stance_step) const;
   FootPose foot_at(int side, double t) const;
   Eigen::Vector3d pelvis_from_plant(int step, double t) const;
+  double pelvis_x(double t) const;
+  double pelvis_y(double t, const Eigen::Matrix3d& R_WP) const;
+  double stance_height(int step, double t, double x, double y, const Eigen::Matrix3d& R_WP) const;
+  double reach_height(int side, double x, double y, const Eigen::Matrix3d& R_WP,
+                      const Eigen::Vector3d& ankle, double knee) const;
   Eigen::Vector3d pelvis_position(double t) const;
+  struct LegSolution {
+    Eigen::Matrix3d R_WThigh, R_WShank, R_WFoot;
+    double hip = 0.0, knee = 0.0, ankle = 0.0;  // flexions and dorsiflexion, rad
+    double stretch = 0.0;                       // how far the ankle was out of reach, m
+  };
+  LegSolution solve_leg(int side, const Pose& X_WP, const LegTemplate& leg,
+                        const FootPose& foot) const;
   Eigen::Vector3d flat_ankle_from_landing(const FootPose& landing, double landing_pitch) const;
-  double landing_pitch(int side) const;
   static Eigen::Matrix3d foot_rotation(const FootPose& f);
   double sway_y(double x) const;
 
@@ -111,12 +147,12 @@ class WalkingGait final : public MotionModel {
   // Foot contact geometry in the foot frame: heel and toe ball centres and radii.
   Eigen::Vector3d p_FHeelBall_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_FToeBall_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_FHeel_ = Eigen::Vector3d::Zero();  // the heel point (Joint::kHeelL)
+  Eigen::Vector3d p_FToe_ = Eigen::Vector3d::Zero();   // the toe tip (Joint::kToeL)
   double heel_radius_ = 0.03;
   double toe_radius_ = 0.02;
-  double x_offset_ = 0.0;
-  std::array<Eigen::Vector3d, 2>
-      grip_in_hand_;  // grip centre in each hand frame (body_mesh.h)  // shifts the plan so the
-                      // rollator (or pelvis) starts at start_x_m
+  double x_offset_ = 0.0;  // shifts the plan so the rollator (or pelvis) starts at start_x_m
+  std::array<Eigen::Vector3d, 2> grip_in_hand_;  // grip centre in each hand frame (body_mesh.h)
 };
 
 }  // namespace gaitbench::sim

@@ -153,12 +153,13 @@ TEST_P(NormalWalkTest, SagittalPeaksMatchNormativeTables) {
   struct Peak {
     double value = -1e9, at = 0;
   };
-  std::vector<double> knee_max, knee_max_at, hip_max, hip_min, ankle_min, ankle_min_at, knee_hs;
+  std::vector<double> knee_max, knee_max_at, hip_max, hip_min, hip_min_at, ankle_min, ankle_min_at,
+      knee_hs, knee_load, knee_load_at;
   for (const auto& r : s.strides) {
     if (r.side != 0) continue;
-    Peak kmax, hmax, amin;
-    double hmin = 1e9;
+    Peak kmax, hmax, amin, hmin, kload;
     amin.value = 1e9;
+    hmin.value = 1e9;
     for (int i = 0; i <= 200; ++i) {
       const double u = i / 200.0;
       w.gait->evaluate(r.t_start_s + u * r.stride_time_s, state);
@@ -168,34 +169,39 @@ TEST_P(NormalWalkTest, SagittalPeaksMatchNormativeTables) {
       const double ankle = rad_to_deg(angles[angle_index("ankle_dorsiflexion_l")]);
       if (i == 0) knee_hs.push_back(knee);
       if (knee > kmax.value) kmax = {knee, u};
+      if (u < 0.3 && knee > kload.value) kload = {knee, u};
       if (hip > hmax.value) hmax = {hip, u};
-      hmin = std::min(hmin, hip);
+      if (hip < hmin.value) hmin = {hip, u};
       if (ankle < amin.value) amin = {ankle, u};
     }
     knee_max.push_back(kmax.value);
     knee_max_at.push_back(kmax.at);
+    knee_load.push_back(kload.value);
+    knee_load_at.push_back(kload.at);
     hip_max.push_back(hmax.value);
-    hip_min.push_back(hmin);
+    hip_min.push_back(hmin.value);
+    hip_min_at.push_back(hmin.at);
     ankle_min.push_back(amin.value);
     ankle_min_at.push_back(amin.at);
   }
   std::printf(
-      "speed %.1f: knee peak %.1f at %.0f%%, knee at HS %.1f, hip %.1f..%.1f, ankle min %.1f at "
-      "%.0f%%\n",
-      GetParam(), mean(knee_max), 100 * mean(knee_max_at), mean(knee_hs), mean(hip_min),
-      mean(hip_max), mean(ankle_min), 100 * mean(ankle_min_at));
+      "speed %.1f: knee peak %.1f at %.0f%%, loading %.1f at %.0f%%, at HS %.1f; hip %.1f at "
+      "%.0f%%..%.1f; ankle min %.1f at %.0f%%\n",
+      GetParam(), mean(knee_max), 100 * mean(knee_max_at), mean(knee_load),
+      100 * mean(knee_load_at), mean(knee_hs), mean(hip_min), 100 * mean(hip_min_at), mean(hip_max),
+      mean(ankle_min), 100 * mean(ankle_min_at));
   EXPECT_NEAR(mean(knee_max), 62.0, 7.0);
   EXPECT_NEAR(mean(knee_max_at), 0.71, 0.05);
+  EXPECT_NEAR(mean(knee_load), 18.0, 7.0);  // loading response
+  EXPECT_NEAR(mean(knee_load_at), 0.12, 0.05);
   EXPECT_NEAR(mean(knee_hs), 5.0, 7.0);
   EXPECT_NEAR(mean(hip_max), 32.0, 7.0);
-  // Hip extension shrinks at slow speed (Koopman et al. 2014): within the SD at 1.2 m/s, within
-  // 9 deg at 0.8 m/s.
-  EXPECT_NEAR(mean(hip_min), -10.0, GetParam() >= 1.0 ? 7.0 : 9.0);
-  // Known gap: peak plantarflexion at toe-off comes out 26-30 deg against the normative 15 +- 7,
-  // because the rigid foot pivots on its toe ball in pre-swing while the trailing leg follows its
-  // planted foot. The timing is right. Bounded here so it cannot get worse unnoticed.
-  EXPECT_GT(mean(ankle_min), -32.0);
-  EXPECT_LT(mean(ankle_min), -12.0);
+  EXPECT_NEAR(mean(hip_min), -10.0, 7.0);  // peak extension near 50 %
+  // Known gap: peak extension comes at 42 % rather than about 50 %, where pre-swing knee flexion
+  // begins (the trailing leg keeps its template knee as the heel rises). Held here.
+  EXPECT_NEAR(mean(hip_min_at), 0.50, 0.09);
+  // Peak plantarflexion at toe-off.
+  EXPECT_NEAR(mean(ankle_min), -15.0, 7.0);
   EXPECT_NEAR(mean(ankle_min_at), 0.62, 0.05);
 }
 
@@ -211,6 +217,7 @@ TEST_P(NormalWalkTest, ContactEventsAgreeWithZeni) {
     return state.body.joint(j).x() - state.body.joint(Joint::kPelvis).x();
   };
   int checked = 0;
+  double worst_hs = 0, worst_to = 0;
   for (const GaitEvent& e : events) {
     const bool hs = e.kind == GaitEventKind::kHeelStrike;
     const Joint j = hs ? (e.side == 0 ? Joint::kHeelL : Joint::kHeelR)
@@ -223,14 +230,54 @@ TEST_P(NormalWalkTest, ContactEventsAgreeWithZeni) {
         best_t = t;
       }
     }
-    // Toe-off agrees within one 100 Hz sample. Known gap: the heel's most forward position comes
-    // 17-19 ms before contact (the normative hip curve peaks at 85 % and draws the heel back), so
-    // heel strikes are held to two samples here.
-    EXPECT_NEAR(best_t, e.t_s, hs ? 0.020 : 0.010)
+    EXPECT_NEAR(best_t, e.t_s, 0.010)
         << gait_event_name(e.kind) << " at " << e.t_s << " Zeni " << best_t;
+    double& worst = hs ? worst_hs : worst_to;
+    worst = std::max(worst, std::abs(best_t - e.t_s));
     ++checked;
   }
+  std::printf("speed %.1f: Zeni offsets up to %.1f ms (heel strike), %.1f ms (toe-off)\n",
+              GetParam(), worst_hs * 1e3, worst_to * 1e3);
   EXPECT_GE(checked, 25);
+}
+
+// The pelvis progresses steadily, as the body's centre does (forward speed varying by about
+// +-10 % within a step): within 2 cm of uniform progress, its speed within 20 % of the mean. The
+// rollator, pushed ahead of it, follows.
+TEST_P(NormalWalkTest, PelvisProgressesSmoothly) {
+  const Walk w = make_walk(GetParam(), "normal", true);
+  MotionState s;
+  std::vector<double> t, x, rollator;
+  for (double at = 1.0; at <= 11.0; at += 0.01) {
+    w.gait->evaluate(at, s);
+    t.push_back(at);
+    x.push_back(s.body.joint(Joint::kPelvis).x());
+    rollator.push_back(s.X_WR.translation().x());
+  }
+  // Least-squares line through the pelvis's progress.
+  const double mt = mean(t), mx = mean(x);
+  double sxy = 0, sxx = 0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    sxy += (t[i] - mt) * (x[i] - mx);
+    sxx += (t[i] - mt) * (t[i] - mt);
+  }
+  const double speed = sxy / sxx;
+  double surge = 0, speed_min = 1e9, speed_max = -1e9, rollator_speed_max = 0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    surge = std::max(surge, std::abs(x[i] - (mx + speed * (t[i] - mt))));
+    if (i == 0) continue;
+    const double v = (x[i] - x[i - 1]) / 0.01;
+    speed_min = std::min(speed_min, v);
+    speed_max = std::max(speed_max, v);
+    rollator_speed_max = std::max(rollator_speed_max, (rollator[i] - rollator[i - 1]) / 0.01);
+  }
+  std::printf("speed %.1f: pelvis %.3f m/s, surge +-%.1f mm, speed %.2f..%.2f, rollator max %.2f\n",
+              GetParam(), speed, surge * 1e3, speed_min, speed_max, rollator_speed_max);
+  EXPECT_NEAR(speed, GetParam(), 0.02 * GetParam());
+  EXPECT_LT(surge, 0.02);
+  EXPECT_GT(speed_min, 0.8 * speed);
+  EXPECT_LT(speed_max, 1.2 * speed);
+  EXPECT_LT(rollator_speed_max, 1.4 * speed);
 }
 
 INSTANTIATE_TEST_SUITE_P(Speeds, NormalWalkTest, ::testing::Values(0.8, 1.2));
