@@ -36,7 +36,6 @@ constexpr double kMinStanceKnee = 4.0 * std::numbers::pi / 180.0;
 // Share of the step by which the landing foot is ahead of the pelvis at heel strike (the
 // normative sagittal curves give 0.38 at 1.2 m/s).
 constexpr double kLeadShare = 0.36;
-constexpr double kHipWeight = 0.0;
 // Samples of a stance's heel-rise table (heel off to toe-off).
 constexpr int kPitchSamples = 33;
 
@@ -536,17 +535,16 @@ void WalkingGait::plan_pitch_table(size_t k) {
     const Pose X_WP = make_pose(pelvis_position(t), pelvis_rotation(t));
     const LegTemplate leg = leg_template(s.side, stride_phase(static_cast<int>(k), t),
                                          hip_scale_at(t), half_width_at(t));
-    // Weights: the hip comes in after heel off, the ankle through double support.
+    // Weights: the ankle comes in through double support, less for a stiff knee (which keeps
+    // its knee straighter in pre-swing and pushes off less).
+    const double knee_scale = std::min(1.0, g.legs[static_cast<size_t>(s.side)].swing_knee_scale);
     const double w = t <= t_strike ? 0.0 : smoothstep((t - t_strike) / (s.t_toe_off - t_strike));
-    const double w_hip =
-        smoothstep((t - s.t_heel_off) / (0.5 * (t_strike - s.t_heel_off))) * (1.0 - w);
     auto cost = [&](double pitch) {
       const LegSolution sol =
           solve_leg(s.side, X_WP, leg, planted_pose(static_cast<int>(k), pitch));
-      const double dh = sol.hip - leg.hip;
       const double dk = sol.knee - std::max(leg.knee, kMinStanceKnee);
       const double da = sol.ankle - leg.ankle;
-      return kHipWeight * w_hip * dh * dh + (1.0 - 0.7 * w) * dk * dk + w * da * da +
+      return (1.0 - 0.7 * w * knee_scale) * dk * dk + w * knee_scale * knee_scale * da * da +
              1e4 * sol.stretch * sol.stretch;
     };
     // Near the last sample's pitch (the heel rises smoothly): a scan, then golden section.

@@ -428,12 +428,10 @@ TEST(GaitPatternTest, EachPatternDiffersFromNormalAsDescribed) {
   EXPECT_LT(park.toe_clearance, 0.7 * normal.toe_clearance);  // reduced toe lift
 
   const PatternFigures hemi = pattern_figures("hemiplegic_left");
-  // Stiff knee on the affected side. Known gap: REFERENCES.md's criterion (peak swing flexion
-  // below about 40-45 deg, or a between-limb difference over 17 deg) is not met yet: 46 deg and
-  // 15 deg come out, the IK to the swing foot bending the knee beyond its template. Held here at
-  // what is reached so it cannot get worse unnoticed.
-  EXPECT_LT(hemi.swing_knee_peak[0], 47.0);
-  EXPECT_GT(hemi.swing_knee_peak[1] - hemi.swing_knee_peak[0], 13.0);
+  // Stiff knee on the affected side (REFERENCES.md: peak swing flexion below about 40-45 deg, a
+  // between-limb difference over 17 deg).
+  EXPECT_LT(hemi.swing_knee_peak[0], 45.0);
+  EXPECT_GT(hemi.swing_knee_peak[1] - hemi.swing_knee_peak[0], 17.0);
   EXPECT_GT(hemi.swing_knee_peak[1], 50.0);  // the other side swings normally
   EXPECT_GT(hemi.left_swing_obliquity, normal.left_swing_obliquity + 3.0);  // hip hiking
 
