@@ -89,6 +89,10 @@ void WalkingGaitParams::validate() const {
     throw ParamError("belt_speed_mps", "must be in [0, 6]");
   }
   if (!(std::abs(subject_distance_m) < 2.0)) throw ParamError("subject_distance_m", "must be < 2");
+  if (!path.empty() && surface == WalkSurface::kTreadmill) {
+    throw ParamError("path", "a treadmill walk goes straight");
+  }
+  for (size_t i = 0; i < path.size(); ++i) path[i].validate("path." + std::to_string(i));
   if (!(rollator_push_m >= 0.0 && rollator_push_m < 0.2)) {
     throw ParamError("rollator_push_m", "must be in [0, 0.2)");
   }
@@ -101,6 +105,7 @@ WalkingGait::WalkingGait(BodyModel body, const WalkingGaitParams& params)
       knee_(normative_knee()),
       ankle_(normative_ankle()) {
   params_.validate();
+  path_ = GaitPath(params_.path);
   const FootContactGeometry contact = foot_contact_geometry(body_);
   heel_radius_ = contact.heel_radius;
   toe_radius_ = contact.toe_radius;
@@ -447,17 +452,51 @@ double WalkingGait::pelvis_y(double t, const Eigen::Matrix3d& /*R_WP*/) const {
 }
 
 double WalkingGait::reach_height(int side, double x, double y, const Eigen::Matrix3d& R_WP,
-                                 const Eigen::Vector3d& ankle, double knee) const {
+                                 const Eigen::Vector3d& ankle, double knee,
+                                 const Pose& T_foot) const {
+  // In the world: the pelvis placed by its path frame, the foot by its own.
   const SkeletonModel& sk = body_.skeleton;
   const Segment thigh = seg(Segment::kThighL, Segment::kThighR, side);
   const double a = sk.length_m[static_cast<size_t>(index(thigh))];
   const double b =
       sk.length_m[static_cast<size_t>(index(seg(Segment::kShankL, Segment::kShankR, side)))];
-  const Eigen::Vector3d hip = R_WP * sk.p_PS[static_cast<size_t>(index(thigh))];
-  const double dx = x + hip.x() - ankle.x();
-  const double dy = y + hip.y() - ankle.y();
+  const Eigen::Vector3d hip_offset = R_WP * sk.p_PS[static_cast<size_t>(index(thigh))];
+  const Eigen::Vector3d hip = path_.frame(x) * (Eigen::Vector3d(x, y, 0.0) + hip_offset);
+  const Eigen::Vector3d foot = T_foot * ankle;
+  const double dx = hip.x() - foot.x();
+  const double dy = hip.y() - foot.y();
   const double length2 = a * a + b * b + 2.0 * a * b * std::cos(knee);
-  return ankle.z() - hip.z() + std::sqrt(std::max(length2 - dx * dx - dy * dy, 0.01));
+  return ankle.z() - hip_offset.z() + std::sqrt(std::max(length2 - dx * dx - dy * dy, 0.01));
+}
+
+Pose WalkingGait::stance_frame(int k) const {
+  return path_.frame(steps_[static_cast<size_t>(k)].flat_ankle.x());
+}
+
+Pose WalkingGait::swing_frame(int k, double u) const {
+  const size_t next = static_cast<size_t>(k) + 2;
+  const double s0 = steps_[static_cast<size_t>(k)].flat_ankle.x();
+  const double s1 = next < steps_.size() ? steps_[next].flat_ankle.x() : s0;
+  return path_.frame(s0 + smoothstep(u) * (s1 - s0));
+}
+
+WalkingGait::FootPose WalkingGait::placed(const Pose& T, FootPose f) {
+  f.ankle = T * f.ankle;
+  f.yaw += std::atan2(T(1, 0), T(0, 0));
+  return f;
+}
+
+WalkingGait::FootPose WalkingGait::foot_world(int side, double t) const {
+  const FootPose f = foot_at(side, t);
+  if (path_.straight()) return f;
+  const int k = current_step(side, t);
+  const PlannedStep& step = steps_[static_cast<size_t>(k)];
+  if (params_.shape.stationary || t < step.t_toe_off) return placed(stance_frame(k), f);
+  const size_t next = static_cast<size_t>(k) + 2;
+  const double t_on =
+      next < steps_.size() ? steps_[next].t_heel_strike : step.t_heel_strike + stride_s_;
+  return placed(
+      swing_frame(k, std::clamp((t - step.t_toe_off) / (t_on - step.t_toe_off), 0.0, 1.0)), f);
 }
 
 double WalkingGait::stance_height(int k, double t, double x, double y,
@@ -467,7 +506,8 @@ double WalkingGait::stance_height(int k, double t, double x, double y,
   const FootPose planted = planted_pose(k, early_stance_pitch(k, t));
   const LegTemplate leg =
       leg_template(s.side, stride_phase(k, t), hip_scale_at(t), half_width_at(t));
-  return reach_height(s.side, x, y, R_WP, planted.ankle, std::max(leg.knee, kMinStanceKnee));
+  return reach_height(s.side, x, y, R_WP, planted.ankle, std::max(leg.knee, kMinStanceKnee),
+                      stance_frame(k));
 }
 
 Eigen::Vector3d WalkingGait::pelvis_position(double t) const {
@@ -532,7 +572,9 @@ void WalkingGait::plan_pitch_table(size_t k) {
   double previous = mid;
   for (int i = 0; i < kPitchSamples; ++i) {
     const double t = s.t_heel_off + (s.t_toe_off - s.t_heel_off) * i / (kPitchSamples - 1);
-    const Pose X_WP = make_pose(pelvis_position(t), pelvis_rotation(t));
+    const Eigen::Vector3d p_PathP = pelvis_position(t);
+    const Pose X_WP = path_.frame(p_PathP.x()) * make_pose(p_PathP, pelvis_rotation(t));
+    const Pose T_foot = stance_frame(static_cast<int>(k));
     const LegTemplate leg = leg_template(s.side, stride_phase(static_cast<int>(k), t),
                                          hip_scale_at(t), half_width_at(t));
     // Weights: the ankle comes in through double support, less for a stiff knee (which keeps
@@ -541,7 +583,7 @@ void WalkingGait::plan_pitch_table(size_t k) {
     const double w = t <= t_strike ? 0.0 : smoothstep((t - t_strike) / (s.t_toe_off - t_strike));
     auto cost = [&](double pitch) {
       const LegSolution sol =
-          solve_leg(s.side, X_WP, leg, planted_pose(static_cast<int>(k), pitch));
+          solve_leg(s.side, X_WP, leg, placed(T_foot, planted_pose(static_cast<int>(k), pitch)));
       const double dk = sol.knee - std::max(leg.knee, kMinStanceKnee);
       const double da = sol.ankle - leg.ankle;
       return (1.0 - 0.7 * w * knee_scale) * dk * dk + w * knee_scale * knee_scale * da * da +
@@ -770,9 +812,13 @@ void WalkingGait::evaluate(double t, MotionState& out) const {
   const GaitShape& g = params_.shape;
   const SkeletonModel& sk = body_.skeleton;
   BodyConfiguration q;
-  const Eigen::Matrix3d R_WP = pelvis_rotation(t);
-  const Eigen::Vector3d p_WP = pelvis_position(t);
-  q.X_WP = make_pose(p_WP, R_WP);
+  // The pelvis along the straight-line plan, then placed on the path.
+  const Eigen::Matrix3d R_PathP = pelvis_rotation(t);
+  const Eigen::Vector3d p_PathP = pelvis_position(t);
+  const Pose T_pelvis = path_.frame(p_PathP.x());
+  q.X_WP = T_pelvis * make_pose(p_PathP, R_PathP);
+  const Eigen::Matrix3d R_WP = q.X_WP.linear();
+  const Eigen::Matrix3d R_WPath = T_pelvis.linear();
   const double pl = phase_left(t);
 
   auto rotation = [&q](Segment s) -> Eigen::Matrix3d& {
@@ -782,7 +828,7 @@ void WalkingGait::evaluate(double t, MotionState& out) const {
     const Segment thigh = seg(Segment::kThighL, Segment::kThighR, side);
     const Segment shank = seg(Segment::kShankL, Segment::kShankR, side);
     const Segment foot_segment = seg(Segment::kFootL, Segment::kFootR, side);
-    const FootPose foot = foot_at(side, t);
+    const FootPose foot = foot_world(side, t);
     const int k = current_step(side, t);
     const LegTemplate leg = leg_template(side, g.stationary ? 0.3 : stride_phase(k, t),
                                          hip_scale_at(t), half_width_at(t));
@@ -792,17 +838,19 @@ void WalkingGait::evaluate(double t, MotionState& out) const {
     rotation(foot_segment) = sol.R_WShank.transpose() * sol.R_WFoot;
   }
   // Trunk: leaning forward, counter-rotating against the pelvis, lurching toward the stance side.
-  const double pelvis_yaw = std::atan2(R_WP(1, 0), R_WP(0, 0));
+  const double pelvis_yaw = std::atan2(R_PathP(1, 0), R_PathP(0, 0));  // from the heading
   const double lurch = deg_to_rad(g.trunk_lateral_lurch_deg) * std::sin(2.0 * kPi * (pl - 0.05));
   const Eigen::Matrix3d R_WTorso =
-      rot_z(-0.5 * pelvis_yaw) * rot_x(-lurch) * rot_y(deg_to_rad(g.trunk_flexion_deg));
+      R_WPath * rot_z(-0.5 * pelvis_yaw) * rot_x(-lurch) * rot_y(deg_to_rad(g.trunk_flexion_deg));
   rotation(Segment::kTorso) = R_WP.transpose() * R_WTorso;
   rotation(Segment::kHead) = R_WTorso.transpose() * rot_z(-0.25 * pelvis_yaw) *
                              rot_y(deg_to_rad(0.3 * g.trunk_flexion_deg));
 
   // The rollator rides ahead of the pelvis, pushed a little further at each step.
+  // The rollator rides ahead of the pelvis along the path, its x axis on the path's tangent,
+  // pushed a little further at each step.
   const double rollator_x =
-      p_WP.x() + params_.subject_distance_m + params_.rollator_push_m * std::sin(4.0 * kPi * pl);
+      p_PathP.x() + params_.subject_distance_m + params_.rollator_push_m * std::sin(4.0 * kPi * pl);
   out.X_WR = Pose::Identity();
   out.X_WR.translation() = Eigen::Vector3d(rollator_x, sway_y(rollator_x), 0.0);
   if (g.path_sway_m != 0.0) {
@@ -810,6 +858,7 @@ void WalkingGait::evaluate(double t, MotionState& out) const {
                          std::cos(2.0 * kPi * rollator_x / g.path_sway_wavelength_m);
     out.X_WR.linear() = rot_z(std::atan(slope));
   }
+  if (!path_.straight()) out.X_WR = path_.frame(rollator_x) * out.X_WR;
   // Treadmill: the walk happens on the belt, which moves backward under a body that stays put.
   if (params_.surface == WalkSurface::kTreadmill) {
     q.X_WP.translation().x() -= params_.belt_speed_mps * t;

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/motion/gait_path.h"
 #include "sim/motion/gait_shape.h"
 #include "sim/motion/motion_model.h"
 #include "sim/motion/periodic_curve.h"
@@ -43,7 +44,10 @@ struct WalkingGaitParams {
   double subject_distance_m = 0.30;  // rollator origin ahead of the pelvis, m
   double rollator_push_m = 0.02;     // within-stride variation of that distance, amplitude, m
   double start_x_m = 0.0;            // rollator origin (or pelvis, without one) at t = 0, m
-  void validate() const;             // throws ParamError naming the field
+  // The path walked (gait_path.h), from the world origin along +x; empty: straight along +x.
+  // Not on a treadmill. start_x_m is measured along it.
+  std::vector<PathSegment> path;
+  void validate() const;  // throws ParamError naming the field
 };
 
 class WalkingGait final : public MotionModel {
@@ -126,7 +130,7 @@ class WalkingGait final : public MotionModel {
   double pelvis_y(double t, const Eigen::Matrix3d& R_WP) const;
   double stance_height(int step, double t, double x, double y, const Eigen::Matrix3d& R_WP) const;
   double reach_height(int side, double x, double y, const Eigen::Matrix3d& R_WP,
-                      const Eigen::Vector3d& ankle, double knee) const;
+                      const Eigen::Vector3d& ankle, double knee, const Pose& T_foot) const;
   Eigen::Vector3d pelvis_position(double t) const;
   struct LegSolution {
     Eigen::Matrix3d R_WThigh, R_WShank, R_WFoot;
@@ -135,6 +139,13 @@ class WalkingGait final : public MotionModel {
   };
   LegSolution solve_leg(int side, const Pose& X_WP, const LegTemplate& leg,
                         const FootPose& foot) const;
+  // The path frames (gait_path.h) that place the straight-line plan in the world: a stance foot's
+  // (fixed through its stance, so it rolls without sliding), a swing foot's (from its last
+  // stance's to its next) and the pelvis's.
+  Pose stance_frame(int step) const;
+  Pose swing_frame(int stance_step, double u) const;
+  static FootPose placed(const Pose& T, FootPose f);
+  FootPose foot_world(int side, double t) const;
   Eigen::Vector3d flat_ankle_from_landing(const FootPose& landing, double landing_pitch) const;
   static Eigen::Matrix3d foot_rotation(const FootPose& f);
   double sway_y(double x) const;
@@ -151,6 +162,7 @@ class WalkingGait final : public MotionModel {
   Eigen::Vector3d p_FToe_ = Eigen::Vector3d::Zero();   // the toe tip (Joint::kToeL)
   double heel_radius_ = 0.03;
   double toe_radius_ = 0.02;
+  GaitPath path_;
   double x_offset_ = 0.0;  // shifts the plan so the rollator (or pelvis) starts at start_x_m
   std::array<Eigen::Vector3d, 2> grip_in_hand_;  // grip centre in each hand frame (body_mesh.h)
 };

@@ -1,1 +1,1 @@
-gaitbench_add_test(sim_motion_test SOURCES periodic_curve_test.cc walking_gait_test.cc LIBS gaitbench_sim)
+gaitbench_add_test(sim_motion_test SOURCES gait_path_test.cc periodic_curve_test.cc walking_gait_test.cc LIBS gaitbench_sim)
