@@ -260,6 +260,10 @@ void validate(const Scene& scene) {
   one_of("motion.pattern", m.pattern, gait_patterns());
   in_range("motion.severity", m.severity, 0, false, 1, false);
   in_range("motion.variability", m.variability, 0, false, 0.5, false);
+  for (size_t i = 0; i < m.path.size(); ++i) m.path[i].validate("motion.path." + std::to_string(i));
+  if (!m.path.empty() && m.type.rfind("treadmill", 0) == 0) {
+    fail("motion.path", "a treadmill walk goes straight; remove the path");
+  }
 
   // Rollator dimensions: positive and within what walking aids are built to.
   const RollatorSpec& r = scene.rollator;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/motion/gait_path.h"
+
 namespace gaitbench::sim {
 
 struct SubjectSpec {
@@ -29,6 +31,9 @@ struct MotionSpec {
   std::string pattern = "normal";     // one of the ten patterns of CONTRACTS.md, or normal
   double severity = 1.0;              // 0..1, strength of the pattern
   double variability = 0.0;           // stride-to-stride coefficient of variation
+  // The path walked overground, from the start along +x: a list of {straight_m} and
+  // {turn_deg, radius_m} segments (sim/motion/gait_path.h); empty = straight on.
+  std::vector<PathSegment> path;
 
   bool operator==(const MotionSpec&) const = default;  // field by field (tests, round trips)
 };

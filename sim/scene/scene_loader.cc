@@ -545,7 +545,30 @@ class Loader {
             {"severity", [&](const Node& n, const std::string& p) { m.severity = number(n, p); }},
             {"variability",
              [&](const Node& n, const std::string& p) { m.variability = number(n, p); }},
+            {"path", [&](const Node& n, const std::string& p) { decode_path(n, p, m.path); }},
         });
+  }
+
+  void decode_path(const Node& node, const std::string& path, std::vector<PathSegment>& out) {
+    out.clear();
+    if (node.kind == Node::Kind::Null) return;
+    if (node.kind != Node::Kind::Seq)
+      fail(node, path, "expected a list of path segments, got " + describe(node));
+    for (std::size_t i = 0; i < node.items.size(); ++i) {
+      const std::string p = join_path(path, std::to_string(i));
+      locations_[p] = where(node.items[i]);
+      PathSegment seg;
+      fields(node.items[i], p, "a map {straight_m} or {turn_deg, radius_m}",
+             {
+                 {"straight_m",
+                  [&](const Node& n, const std::string& q) { seg.straight_m = number(n, q); }},
+                 {"turn_deg",
+                  [&](const Node& n, const std::string& q) { seg.turn_deg = number(n, q); }},
+                 {"radius_m",
+                  [&](const Node& n, const std::string& q) { seg.radius_m = number(n, q); }},
+             });
+      out.push_back(seg);
+    }
   }
 
   void decode_rollator(const Node& node, const std::string& path, RollatorSpec& r) {

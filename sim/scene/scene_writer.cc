@@ -156,6 +156,17 @@ std::string scene_to_yaml(const Scene& scene) {
   w.line(2, "pattern", quote(m.pattern));
   w.line(2, "severity", num(m.severity));
   w.line(2, "variability", num(m.variability));
+  if (!m.path.empty()) {
+    w.section(2, "path");
+    for (const PathSegment& seg : m.path) {
+      if (seg.straight_m > 0.0) {
+        w.item(4, "straight_m", num(seg.straight_m));
+      } else {
+        w.item(4, "turn_deg", num(seg.turn_deg));
+        w.line(6, "radius_m", num(seg.radius_m));
+      }
+    }
+  }
 
   const RollatorSpec& r = scene.rollator;
   w.section(0, "rollator");

@@ -157,6 +157,7 @@ Simulator::Simulator(Scene scene, const SimulatorOptions& options)
     WalkingGaitParams wp;
     wp.shape = shape;
     wp.variability = m.variability;
+    wp.path = m.path;
     wp.seed = scene_.seed;
     wp.duration_s = scene_.duration_s;
     wp.holds_rollator = holds_rollator;

@@ -729,3 +729,47 @@ TEST_F(SceneLoaderTest, ShippedScenesLoadAndRoundTrip) {
 
 }  // namespace
 }  // namespace gaitbench::sim
+
+namespace gaitbench::sim {
+namespace {
+
+// motion.path: a list of straight and turn segments, loaded, validated and written back.
+TEST_F(SceneLoaderTest, MotionPathLoadsValidatesAndRoundTrips) {
+  const std::string text =
+      "motion:\n"
+      "  type: rollator_walk\n"
+      "  path:\n"
+      "    - straight_m: 2\n"
+      "    - {turn_deg: 90, radius_m: 1.5}\n"
+      "    - straight_m: 3.5\n";
+  const Scene a = load_scene(write("path.yaml", text));
+  ASSERT_EQ(a.motion.path.size(), 3u);
+  EXPECT_EQ(a.motion.path[0], (PathSegment{2.0, 0.0, 0.0}));
+  EXPECT_EQ(a.motion.path[1], (PathSegment{0.0, 90.0, 1.5}));
+  EXPECT_EQ(a.motion.path[2].straight_m, 3.5);
+  const std::string yaml = scene_to_yaml(a);
+  EXPECT_NE(yaml.find("  path:\n    - straight_m: 2\n    - turn_deg: 90\n      radius_m: 1.5\n"),
+            std::string::npos)
+      << yaml;
+  Scene b = load_scene(write("written.yaml", yaml));
+  b.source_file = a.source_file;
+  EXPECT_EQ(a, b);
+  // Without a path nothing is written, as before.
+  EXPECT_EQ(scene_to_yaml(Scene{}).find("path"), std::string::npos);
+  // An override replaces the list.
+  const Scene c = load_scene(write("c.yaml", text), {"motion.path=[{turn_deg: -45, radius_m: 2}]"});
+  ASSERT_EQ(c.motion.path.size(), 1u);
+  EXPECT_EQ(c.motion.path[0].turn_deg, -45.0);
+
+  EXPECT_NE(error_of("motion:\n  path:\n    - {turn_deg: 90}\n").find("motion.path.0.radius_m"),
+            std::string::npos);
+  EXPECT_NE(error_of("motion:\n  path:\n    - {straight: 1}\n").find("motion.path.0"),
+            std::string::npos);
+  EXPECT_NE(error_of("motion:\n  path: 3\n").find("motion.path"), std::string::npos);
+  EXPECT_NE(error_of("motion:\n  type: treadmill_walk\n  path:\n    - straight_m: 2\n")
+                .find("motion.path"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace gaitbench::sim

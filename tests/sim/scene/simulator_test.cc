@@ -195,3 +195,27 @@ TEST(SimulatorTest, ObjMeshTargetsAreRendered) {
 
 }  // namespace
 }  // namespace gaitbench::sim
+
+namespace gaitbench::sim {
+namespace {
+
+// A rollator walk along a path that turns: the subject and the rollator go round together
+// (no contact with the frame, which the Simulator checks over the whole run), the rollator ends
+// up facing the new heading and its rear wheels roll the distance along the curve.
+TEST(SimulatorTest, RollatorWalkFollowsTheScenesPath) {
+  const Scene scene =
+      load_scene(std::string(GAITBENCH_SOURCE_DIR) + "/scenes/rollator_kinect_feet.yaml",
+                 {"motion.path=[{straight_m: 1}, {turn_deg: 90, radius_m: 1.5}, {straight_m: 9}]"});
+  Simulator simulator(scene);
+  MotionState first, last;
+  simulator.motion_at(Stamp::from_seconds(0.0), first);
+  simulator.motion_at(Stamp::from_seconds(scene.duration_s), last);
+  const double yaw = std::atan2(last.X_WR(1, 0), last.X_WR(0, 0));
+  EXPECT_NEAR(yaw, 0.5 * std::acos(-1.0), 0.02);  // 90 deg within about 1
+  // After the turn the rollator heads along +y, left of where it started.
+  EXPECT_GT(last.X_WR.translation().y(), 2.0);
+  EXPECT_NEAR(last.X_WR.translation().x(), first.X_WR.translation().x() + 1.0 + 1.5, 0.05);
+}
+
+}  // namespace
+}  // namespace gaitbench::sim
