@@ -36,6 +36,8 @@ constexpr double kMinStanceKnee = 4.0 * std::numbers::pi / 180.0;
 // Share of the step by which the landing foot is ahead of the pelvis at heel strike (the
 // normative sagittal curves give 0.38 at 1.2 m/s).
 constexpr double kLeadShare = 0.36;
+// Most the heel-rise knee target lags its template, share of the cycle.
+constexpr double kKneeLag = 0.06;
 // Samples of a stance's heel-rise table (heel off to toe-off).
 constexpr int kPitchSamples = 33;
 
@@ -499,15 +501,15 @@ WalkingGait::FootPose WalkingGait::foot_world(int side, double t) const {
       swing_frame(k, std::clamp((t - step.t_toe_off) / (t_on - step.t_toe_off), 0.0, 1.0)), f);
 }
 
-double WalkingGait::stance_height(int k, double t, double x, double y,
-                                  const Eigen::Matrix3d& R_WP) const {
+double WalkingGait::stance_height(int k, double t, double x, double y, const Eigen::Matrix3d& R_WP,
+                                  double extra_knee) const {
   // The height at which stance leg k, its foot at its early-stance pitch, has its template knee.
   const PlannedStep& s = steps_[static_cast<size_t>(k)];
   const FootPose planted = planted_pose(k, early_stance_pitch(k, t));
   const LegTemplate leg =
       leg_template(s.side, stride_phase(k, t), hip_scale_at(t), half_width_at(t));
-  return reach_height(s.side, x, y, R_WP, planted.ankle, std::max(leg.knee, kMinStanceKnee),
-                      stance_frame(k));
+  return reach_height(s.side, x, y, R_WP, planted.ankle,
+                      std::max(leg.knee, kMinStanceKnee) + extra_knee, stance_frame(k));
 }
 
 Eigen::Vector3d WalkingGait::pelvis_position(double t) const {
@@ -577,6 +579,14 @@ void WalkingGait::plan_pitch_table(size_t k) {
     const Pose T_foot = stance_frame(static_cast<int>(k));
     const LegTemplate leg = leg_template(s.side, stride_phase(static_cast<int>(k), t),
                                          hip_scale_at(t), half_width_at(t));
+    // The knee aimed at lags its template through heel rise, so the hip keeps extending to the
+    // other foot's heel strike before pre-swing flexion takes the knee forward.
+    const double lag = kKneeLag * std::sin(kPi * (t - s.t_heel_off) / (s.t_toe_off - s.t_heel_off));
+    const double knee_target =
+        std::max(leg_template(s.side, stride_phase(static_cast<int>(k), t) - lag, hip_scale_at(t),
+                              half_width_at(t))
+                     .knee,
+                 kMinStanceKnee);
     // Weights: the ankle comes in through double support, less for a stiff knee (which keeps
     // its knee straighter in pre-swing and pushes off less).
     const double knee_scale = std::min(1.0, g.legs[static_cast<size_t>(s.side)].swing_knee_scale);
@@ -584,7 +594,7 @@ void WalkingGait::plan_pitch_table(size_t k) {
     auto cost = [&](double pitch) {
       const LegSolution sol =
           solve_leg(s.side, X_WP, leg, placed(T_foot, planted_pose(static_cast<int>(k), pitch)));
-      const double dk = sol.knee - std::max(leg.knee, kMinStanceKnee);
+      const double dk = sol.knee - knee_target;
       const double da = sol.ankle - leg.ankle;
       return (1.0 - 0.7 * w * knee_scale) * dk * dk + w * knee_scale * knee_scale * da * da +
              1e4 * sol.stretch * sol.stretch;
@@ -792,10 +802,10 @@ void WalkingGait::plan_steps() {
   }
   // Pelvis heights at each heel strike and heel off, with their rates.
   constexpr double dt = 1e-4;
-  auto height = [this](size_t k, double at) {
+  auto height = [this](size_t k, double at, double extra_knee = 0.0) {
     const Eigen::Matrix3d R = pelvis_rotation(at);
     const double x = pelvis_x(at);
-    return stance_height(static_cast<int>(k), at, x, pelvis_y(at, R), R);
+    return stance_height(static_cast<int>(k), at, x, pelvis_y(at, R), R, extra_knee);
   };
   for (size_t k = 0; k < steps_.size(); ++k) {
     PlannedStep& s = steps_[k];

@@ -8,7 +8,8 @@
 // leading stance leg has its template knee flexion (the trailing foot's heel rise carries the
 // pelvis from mid-stance to the next heel strike). Feet are planted where planned; a planted foot
 // rolls on its heel or its toe without sliding, its heel rise solved at planning so the trailing
-// leg keeps its template knee (then, through double support, its template ankle); the swing foot
+// leg keeps its template knee (a little late, so the hip extends to the other heel strike; then,
+// through double support, its template ankle); the swing foot
 // follows its template with corrections that lift it off at toe-off and bring it down at heel
 // strike still reaching forward (so the heel's most forward position relative to the pelvis falls
 // at contact, as Zeni et al. 2008 rely on); and each leg is solved by analytic IK to its foot, so
@@ -128,7 +129,8 @@ class WalkingGait final : public MotionModel {
   Eigen::Vector3d pelvis_from_plant(int step, double t) const;
   double pelvis_x(double t) const;
   double pelvis_y(double t, const Eigen::Matrix3d& R_WP) const;
-  double stance_height(int step, double t, double x, double y, const Eigen::Matrix3d& R_WP) const;
+  double stance_height(int step, double t, double x, double y, const Eigen::Matrix3d& R_WP,
+                       double extra_knee = 0.0) const;
   double reach_height(int side, double x, double y, const Eigen::Matrix3d& R_WP,
                       const Eigen::Vector3d& ankle, double knee, const Pose& T_foot) const;
   Eigen::Vector3d pelvis_position(double t) const;

@@ -197,9 +197,7 @@ TEST_P(NormalWalkTest, SagittalPeaksMatchNormativeTables) {
   EXPECT_NEAR(mean(knee_hs), 5.0, 7.0);
   EXPECT_NEAR(mean(hip_max), 32.0, 7.0);
   EXPECT_NEAR(mean(hip_min), -10.0, 7.0);  // peak extension near 50 %
-  // Known gap: peak extension comes at 42 % rather than about 50 %, where pre-swing knee flexion
-  // begins (the trailing leg keeps its template knee as the heel rises). Held here.
-  EXPECT_NEAR(mean(hip_min_at), 0.50, 0.09);
+  EXPECT_NEAR(mean(hip_min_at), 0.50, 0.05);
   // Peak plantarflexion at toe-off.
   EXPECT_NEAR(mean(ankle_min), -15.0, 7.0);
   EXPECT_NEAR(mean(ankle_min_at), 0.62, 0.05);
