@@ -501,15 +501,15 @@ WalkingGait::FootPose WalkingGait::foot_world(int side, double t) const {
       swing_frame(k, std::clamp((t - step.t_toe_off) / (t_on - step.t_toe_off), 0.0, 1.0)), f);
 }
 
-double WalkingGait::stance_height(int k, double t, double x, double y, const Eigen::Matrix3d& R_WP,
-                                  double extra_knee) const {
+double WalkingGait::stance_height(int k, double t, double x, double y,
+                                  const Eigen::Matrix3d& R_WP) const {
   // The height at which stance leg k, its foot at its early-stance pitch, has its template knee.
   const PlannedStep& s = steps_[static_cast<size_t>(k)];
   const FootPose planted = planted_pose(k, early_stance_pitch(k, t));
   const LegTemplate leg =
       leg_template(s.side, stride_phase(k, t), hip_scale_at(t), half_width_at(t));
-  return reach_height(s.side, x, y, R_WP, planted.ankle,
-                      std::max(leg.knee, kMinStanceKnee) + extra_knee, stance_frame(k));
+  return reach_height(s.side, x, y, R_WP, planted.ankle, std::max(leg.knee, kMinStanceKnee),
+                      stance_frame(k));
 }
 
 Eigen::Vector3d WalkingGait::pelvis_position(double t) const {
@@ -802,10 +802,10 @@ void WalkingGait::plan_steps() {
   }
   // Pelvis heights at each heel strike and heel off, with their rates.
   constexpr double dt = 1e-4;
-  auto height = [this](size_t k, double at, double extra_knee = 0.0) {
+  auto height = [this](size_t k, double at) {
     const Eigen::Matrix3d R = pelvis_rotation(at);
     const double x = pelvis_x(at);
-    return stance_height(static_cast<int>(k), at, x, pelvis_y(at, R), R, extra_knee);
+    return stance_height(static_cast<int>(k), at, x, pelvis_y(at, R), R);
   };
   for (size_t k = 0; k < steps_.size(); ++k) {
     PlannedStep& s = steps_[k];

@@ -129,8 +129,7 @@ class WalkingGait final : public MotionModel {
   Eigen::Vector3d pelvis_from_plant(int step, double t) const;
   double pelvis_x(double t) const;
   double pelvis_y(double t, const Eigen::Matrix3d& R_WP) const;
-  double stance_height(int step, double t, double x, double y, const Eigen::Matrix3d& R_WP,
-                       double extra_knee = 0.0) const;
+  double stance_height(int step, double t, double x, double y, const Eigen::Matrix3d& R_WP) const;
   double reach_height(int side, double x, double y, const Eigen::Matrix3d& R_WP,
                       const Eigen::Vector3d& ankle, double knee, const Pose& T_foot) const;
   Eigen::Vector3d pelvis_position(double t) const;
