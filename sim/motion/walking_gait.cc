@@ -445,11 +445,11 @@ double WalkingGait::pelvis_x(double t) const {
          swing * std::sin(2.0 * kPi * u);
 }
 
-double WalkingGait::pelvis_y(double t, const Eigen::Matrix3d& /*R_WP*/) const {
+double WalkingGait::pelvis_y(double t) const {
   // Toward the stance foot, most at mid single support (about +-2 cm for a 0.12 m step width),
   // about the path's midline.
   const double x = pelvis_x(t);
-  const double amplitude = 0.2 * half_width_at(t) * 2.0;
+  const double amplitude = 0.4 * half_width_at(t);
   return sway_y(x) + amplitude * std::sin(2.0 * kPi * (phase_left(t) - 0.05));
 }
 
@@ -516,7 +516,7 @@ Eigen::Vector3d WalkingGait::pelvis_position(double t) const {
   if (params_.shape.stationary) return 0.5 * (pelvis_from_plant(0, t) + pelvis_from_plant(1, t));
   const Eigen::Matrix3d R_WP = pelvis_rotation(t);
   const double x = pelvis_x(t);
-  const double y = pelvis_y(t, R_WP);
+  const double y = pelvis_y(t);
   // Height: the leading stance leg's, from its heel strike to its heel off; then on to the next
   // heel strike's (the heel rise lets the trailing leg keep up).
   const int k = step_at(t);
@@ -805,7 +805,7 @@ void WalkingGait::plan_steps() {
   auto height = [this](size_t k, double at) {
     const Eigen::Matrix3d R = pelvis_rotation(at);
     const double x = pelvis_x(at);
-    return stance_height(static_cast<int>(k), at, x, pelvis_y(at, R), R);
+    return stance_height(static_cast<int>(k), at, x, pelvis_y(at), R);
   };
   for (size_t k = 0; k < steps_.size(); ++k) {
     PlannedStep& s = steps_[k];

@@ -66,7 +66,8 @@ class WalkingGait final : public MotionModel {
     double t_toe_off = 0.0;      // of this foot, ending the stance that starts here
     double step_length_m = 0.0;  // planned, from the previous foot's flat position
     double step_width_m = 0.0;
-    double hip_scale = 1.0;      // hip excursion scale found to give step_length_m
+    double hip_scale = 1.0;      // hip excursion scale: the template lands this step's foot where
+                                 // planned ahead of the pelvis (kLeadShare of the step)
     double landing_pitch = 0.0;  // foot pitch at heel strike, rad, + toe up
     Eigen::Vector3d flat_ankle = Eigen::Vector3d::Zero();  // ankle when this foot lies flat
     double pelvis_x = 0.0;                                 // pelvis x at this heel strike, m
@@ -128,7 +129,7 @@ class WalkingGait final : public MotionModel {
   FootPose foot_at(int side, double t) const;
   Eigen::Vector3d pelvis_from_plant(int step, double t) const;
   double pelvis_x(double t) const;
-  double pelvis_y(double t, const Eigen::Matrix3d& R_WP) const;
+  double pelvis_y(double t) const;
   double stance_height(int step, double t, double x, double y, const Eigen::Matrix3d& R_WP) const;
   double reach_height(int side, double x, double y, const Eigen::Matrix3d& R_WP,
                       const Eigen::Vector3d& ankle, double knee, const Pose& T_foot) const;
