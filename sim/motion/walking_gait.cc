@@ -26,6 +26,8 @@ constexpr double kPelvisSpeedSwing = 0.08;
 // to its contact velocity (forward at the pelvis's speed, see swing_foot).
 constexpr double kHeelContactSpeed = 0.25;
 constexpr double kContactShare = 0.25;
+// Upward speed of the toe at lift-off, m/s.
+constexpr double kToeLiftSpeed = 0.3;
 // Swing toe clearance kept for a leg with a stiff knee, m (the toe nearly drags).
 constexpr double kStiffKneeClearance = 0.003;
 // Most the swing ankle dorsiflexes to clear the toe, rad.
@@ -345,7 +347,7 @@ WalkingGait::FootPose WalkingGait::template_foot(double t, int side) const {
   return f;
 }
 
-WalkingGait::FootPose WalkingGait::swing_foot(int side, double t, int k) const {
+WalkingGait::FootPose WalkingGait::swing_foot(int side, double t, int k, bool guarded) const {
   // k: this foot's last stance (ended at its toe-off); k + 2 its next heel strike.
   const PlannedStep& last = steps_[static_cast<size_t>(k)];
   const size_t next_index = static_cast<size_t>(k) + 2;
@@ -387,10 +389,12 @@ WalkingGait::FootPose WalkingGait::swing_foot(int side, double t, int k) const {
   // position relative to the pelvis falls at toe-off. sigma(0) = 0, sigma'(0) = 1, sigma >= 0.
   const double so = (t - t_off) / window;
   if (so > 0.0 && so < 1.0) {
-    foot.ankle.x() += last.lift_dvx * window * so * (1.0 - so) * (1.0 - so);
+    const double sigma = window * so * (1.0 - so) * (1.0 - so);
+    foot.ankle.x() += last.lift_dvx * sigma;
+    foot.ankle.z() += last.lift_dvz * sigma;
   }
   // Toe clearance: mid-swing, the lowest point of the foot stays above the minimum clearance.
-  const double guard = smoothstep(u / 0.2) * smoothstep((1.0 - u) / 0.2);
+  const double guard = guarded ? smoothstep(u / 0.2) * smoothstep((1.0 - u) / 0.2) : 0.0;
   if (guard > 0.0) {
     // A stiff knee cannot lift the foot: that leg clears by circumduction and hip hiking, and
     // the guard only keeps its toe from dragging.
@@ -643,15 +647,23 @@ void WalkingGait::plan_swing(size_t k) {
   s.lift_offset.setZero();
   s.touch_offset.setZero();
   s.lift_pitch_offset = s.touch_pitch_offset = 0.0;
-  s.contact_dvx = s.contact_dvz = s.lift_dvx = 0.0;
+  s.contact_dvx = s.contact_dvz = s.lift_dvx = s.lift_dvz = 0.0;
   const int kk = static_cast<int>(k);
   const FootPose raw_off = swing_foot(s.side, s.t_toe_off, kk);
   const FootPose planted = planted_pose(kk, stance_pitch(kk, s.t_toe_off));
   s.lift_offset = planted.ankle - raw_off.ankle;
   s.lift_offset.y() = 0.0;
   s.lift_pitch_offset = planted.pitch - raw_off.pitch;
-  // Lift-off: add forward speed until the toe's position relative to the pelvis is lowest at
-  // toe-off over the next 0.15 s.
+  // Lift-off: the toe rises at kToeLiftSpeed at least (it does not drag along the floor)...
+  constexpr double dt = 1e-4;
+  auto toe_ball = [&](double t) {
+    const FootPose f = swing_foot(s.side, t, kk, false);
+    return Eigen::Vector3d(f.ankle + foot_rotation(f) * p_FToeBall_);
+  };
+  const double v_toe = (toe_ball(s.t_toe_off + dt).z() - toe_ball(s.t_toe_off).z()) / dt;
+  s.lift_dvz = std::max(0.0, kToeLiftSpeed - v_toe);
+  // ... and gains forward speed until its position relative to the pelvis is lowest at toe-off
+  // over the next 0.15 s.
   auto toe_relative = [&](double t) {
     const FootPose f = swing_foot(s.side, t, kk);
     return (f.ankle + foot_rotation(f) * p_FToe_).x() - pelvis_x(t);
@@ -677,7 +689,6 @@ void WalkingGait::plan_swing(size_t k) {
   s.touch_offset.y() = 0.0;
   s.touch_pitch_offset = landing.pitch - raw_on.pitch;
   // Heel and pelvis velocities just before contact.
-  constexpr double dt = 1e-4;
   auto heel = [&](double t) {
     const FootPose f = swing_foot(s.side, t, kk);
     return Eigen::Vector3d(f.ankle + foot_rotation(f) * p_FHeel_);

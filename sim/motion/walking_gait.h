@@ -83,7 +83,7 @@ class WalkingGait final : public MotionModel {
     Eigen::Vector3d touch_offset = Eigen::Vector3d::Zero();
     double touch_pitch_offset = 0.0;
     double contact_dvx = 0.0, contact_dvz = 0.0;
-    double lift_dvx = 0.0;  // velocity added at lift-off, forward, m/s
+    double lift_dvx = 0.0, lift_dvz = 0.0;  // velocity added at lift-off, m/s
   };
   const std::vector<PlannedStep>& planned_steps() const { return steps_; }
   const GaitShape& shape() const { return params_.shape; }
@@ -125,7 +125,8 @@ class WalkingGait final : public MotionModel {
   double stance_pitch(int step, double t) const;
   FootPose planted_pose(int step, double pitch) const;
   FootPose template_foot(double t, int side) const;
-  FootPose swing_foot(int side, double t, int stance_step) const;
+  // guarded: with the toe-clearance guard (planning looks at the foot without it).
+  FootPose swing_foot(int side, double t, int stance_step, bool guarded = true) const;
   FootPose foot_at(int side, double t) const;
   Eigen::Vector3d pelvis_from_plant(int step, double t) const;
   double pelvis_x(double t) const;

@@ -467,3 +467,50 @@ TEST(GaitPatternTest, EachPatternDiffersFromNormalAsDescribed) {
 
 }  // namespace
 }  // namespace gaitbench::sim
+
+namespace gaitbench::sim {
+namespace {
+
+// Every pattern, and a variable walk, keeps its stance feet planted (skate under 5 mm a stance)
+// and out of the floor (sink under 2 mm).
+TEST(GaitPatternTest, EveryPatternKeepsItsFeetPlanted) {
+  const FootContactGeometry g = foot_contact_geometry(make_body_model({Sex::kMale, 1.75, 75.0}));
+  for (const std::string pattern :
+       {"normal", "parkinsonian", "hemiplegic_left", "hemiplegic_right", "steppage", "waddling",
+        "wide_base", "small_steps", "retropulsion", "zigzag", "variable"}) {
+    const bool variable = pattern == "variable";
+    const Walk w = make_walk(1.0, variable ? "normal" : pattern, false, variable ? 0.05 : 0.0, 3);
+    const auto events = detect_gait_events(*w.gait, 1.0, 7.0);
+    MotionState a, b;
+    double worst_skate = 0, worst_sink = 0;
+    for (size_t i = 0; i < events.size(); ++i) {
+      if (events[i].kind != GaitEventKind::kHeelStrike) continue;
+      size_t j = i + 1;
+      while (j < events.size() && events[j].side != events[i].side) ++j;
+      if (j >= events.size()) break;
+      const Segment foot = events[i].side == 0 ? Segment::kFootL : Segment::kFootR;
+      double skate = 0;
+      for (double t = events[i].t_s; t < events[j].t_s; t += 0.002) {
+        w.gait->evaluate(t, a);
+        w.gait->evaluate(std::min(t + 0.002, events[j].t_s), b);
+        const Pose& Xa = a.body.segment(foot);
+        worst_sink = std::min(worst_sink, foot_clearance(g, Xa));
+        const bool heel =
+            (Xa * g.p_FHeelBall).z() - g.heel_radius <= (Xa * g.p_FToeBall).z() - g.toe_radius;
+        const Eigen::Vector3d p_F =
+            (heel ? g.p_FHeelBall : g.p_FToeBall) +
+            Xa.linear().transpose() * Eigen::Vector3d(0, 0, -(heel ? g.heel_radius : g.toe_radius));
+        const Eigen::Vector3d slip = b.body.segment(foot) * p_F - Xa * p_F;
+        skate += std::hypot(slip.x(), slip.y());
+      }
+      worst_skate = std::max(worst_skate, skate);
+    }
+    std::printf("%-16s skate %.2f mm, sink %.3f mm\n", pattern.c_str(), worst_skate * 1e3,
+                worst_sink * 1e3);
+    EXPECT_LT(worst_skate, 0.005) << pattern;
+    EXPECT_GT(worst_sink, -0.002) << pattern;
+  }
+}
+
+}  // namespace
+}  // namespace gaitbench::sim
