@@ -1,23 +1,26 @@
 #pragma once
 // Walking with planted feet. Normative sagittal curves (Perry and Burnfield 2010; Winter 2009, via
-// REFERENCES.md), time-warped so stance takes the shape's stance fraction and scaled so each step
-// is as long as planned, drive a "template" of each leg relative to the pelvis.
+// REFERENCES.md), time-warped so stance takes the shape's stance fraction, drive a "template" of
+// each leg relative to the pelvis, its hip excursion scaled per step to land the foot where
+// planned.
 //
-// The pelvis rides a smooth planned path: forward through the heel-strike positions the templates
-// give (with a small within-step speed swing, fastest in double support), at the height where the
-// leading stance leg has its template knee flexion (the trailing foot's heel rise carries the
-// pelvis from mid-stance to the next heel strike). Feet are planted where planned; a planted foot
-// rolls on its heel or its toe without sliding, its heel rise solved at planning so the trailing
-// leg keeps its template knee (a little late, so the hip extends to the other heel strike; then,
-// through double support, its template ankle); the swing foot
-// follows its template with corrections that lift it off at toe-off and bring it down at heel
-// strike still reaching forward (so the heel's most forward position relative to the pelvis falls
-// at contact, as Zeni et al. 2008 rely on); and each leg is solved by analytic IK to its foot, so
-// bones stay rigid and feet neither skate nor sink. Arms hold the rollator handles by IK, or swing.
+// The pelvis rides a smooth planned path: forward through its heel-strike positions (the landing
+// foot a fixed share of the step ahead) with a small within-step speed swing, fastest in double
+// support; at the height where the leading stance leg has its template knee flexion (the trailing
+// foot's heel rise carries it from mid-stance to the next heel strike). Feet are planted where
+// planned; a planted foot rolls on its heel or its toe without sliding, its heel rise solved at
+// planning so the trailing leg keeps its template knee (a little late, so the hip extends until
+// the other heel strike; through double support, its template ankle). The swing foot follows its
+// template with offsets that lift it off the planted pose and set it down on the landing pose,
+// leaving and arriving with the velocities that put the toe's most backward and the heel's most
+// forward position relative to the pelvis at toe-off and heel strike (Zeni et al. 2008); each leg
+// is solved by analytic IK to its foot, so bones stay rigid and feet neither skate nor sink. Arms
+// hold the rollator handles by IK, or swing.
 //
-// Steps are planned once at construction (times, footprints, pelvis path and heel-rise tables,
-// with stride-to-stride variability drawn from the run seed), so evaluate(t) is a pure function
-// of t.
+// The plan is made along a straight line (x = arc length along the scene's path, y to its left)
+// and placed in the world by the path's frames (gait_path.h). Steps are planned once at
+// construction (times, footprints, pelvis path and heel-rise tables, with stride-to-stride
+// variability drawn from the run seed), so evaluate(t) is a pure function of t.
 
 #include <array>
 #include <cstdint>
