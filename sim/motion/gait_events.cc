@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "sim/core/units.h"
 #include "sim/motion/foot_contact.h"
 
 namespace gaitbench::sim {
@@ -111,6 +112,24 @@ std::vector<StrideRecord> stride_table(const MotionModel& motion,
         const Eigen::Vector2d d = own[k].print - previous->print;
         r.step_length_m = d.dot(dir);
         r.step_width_m = std::abs(dir.x() * d.y() - dir.y() * d.x());
+        // On a turn (this foot's strides change heading by more than kTurnRad) the line of its
+        // footprints is an arc: the width is the other footprint's distance from the circle
+        // through three of them, not from a chord (which would add the arc's sagitta).
+        if (k >= 1) {
+          const Eigen::Vector2d a = own[k - 1].print, b = own[k].print, c = own[k + 1].print;
+          const Eigen::Vector2d u = b - a, v = c - b;
+          const double turn = std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v));
+          constexpr double kTurnRad = deg_to_rad(2.0);
+          if (std::abs(turn) > kTurnRad) {
+            // Circumcentre of a, b, c.
+            const double den = 2.0 * (u.x() * (c - a).y() - u.y() * (c - a).x());
+            const double ua = u.squaredNorm(), ca = (c - a).squaredNorm();
+            const Eigen::Vector2d centre =
+                a +
+                Eigen::Vector2d((c - a).y() * ua - u.y() * ca, u.x() * ca - (c - a).x() * ua) / den;
+            r.step_width_m = std::abs((previous->print - centre).norm() - (b - centre).norm());
+          }
+        }
       } else {
         r.step_length_m = std::nan("");
         r.step_width_m = std::nan("");

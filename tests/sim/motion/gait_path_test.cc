@@ -149,8 +149,24 @@ TEST_P(PathWalkTest, TurnsByThePathsAngleWithFeetPlanted) {
     ++widths;
   }
   width /= widths;
-  std::printf("  %d stances: skate %.2f mm, sink %.3f mm, grip %.2f mm, step width %.3f m\n",
-              stances, worst_skate * 1e3, worst_sink * 1e3, worst_grip * 1e3, width);
+  // Ground truth's strides measure it on the turn from the arc of the foot's own footprints:
+  // right on average, and within 7 cm where the turn begins and ends (where the footprints do not
+  // lie on one circle).
+  double gt_width = 0, gt_worst = 0;
+  int gt_widths = 0;
+  for (const auto& r : stride_table(*w.gait, events)) {
+    if (std::isnan(r.step_width_m)) continue;
+    gt_worst = std::max(gt_worst, std::abs(r.step_width_m - 0.12));
+    gt_width += r.step_width_m;
+    ++gt_widths;
+  }
+  EXPECT_LT(gt_worst, 0.07);  // a chord would be 25 cm out
+  gt_width /= gt_widths;
+  EXPECT_NEAR(gt_width, 0.12, 0.015);
+  std::printf(
+      "  %d stances: skate %.2f mm, sink %.3f mm, grip %.2f mm, step width %.3f m (strides %.3f, "
+      "worst %+.3f)\n",
+      stances, worst_skate * 1e3, worst_sink * 1e3, worst_grip * 1e3, width, gt_width, gt_worst);
   EXPECT_GE(stances, 15);
   EXPECT_LT(worst_skate, 0.005);
   EXPECT_GT(worst_sink, -0.002);
