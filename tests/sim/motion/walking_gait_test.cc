@@ -153,12 +153,13 @@ TEST_P(NormalWalkTest, SagittalPeaksMatchNormativeTables) {
   struct Peak {
     double value = -1e9, at = 0;
   };
-  std::vector<double> knee_max, knee_max_at, hip_max, hip_min, ankle_min, ankle_min_at, knee_hs;
+  std::vector<double> knee_max, knee_max_at, hip_max, hip_min, hip_min_at, ankle_min, ankle_min_at,
+      knee_hs, knee_load, knee_load_at;
   for (const auto& r : s.strides) {
     if (r.side != 0) continue;
-    Peak kmax, hmax, amin;
-    double hmin = 1e9;
+    Peak kmax, hmax, amin, hmin, kload;
     amin.value = 1e9;
+    hmin.value = 1e9;
     for (int i = 0; i <= 200; ++i) {
       const double u = i / 200.0;
       w.gait->evaluate(r.t_start_s + u * r.stride_time_s, state);
@@ -168,34 +169,37 @@ TEST_P(NormalWalkTest, SagittalPeaksMatchNormativeTables) {
       const double ankle = rad_to_deg(angles[angle_index("ankle_dorsiflexion_l")]);
       if (i == 0) knee_hs.push_back(knee);
       if (knee > kmax.value) kmax = {knee, u};
+      if (u < 0.3 && knee > kload.value) kload = {knee, u};
       if (hip > hmax.value) hmax = {hip, u};
-      hmin = std::min(hmin, hip);
+      if (hip < hmin.value) hmin = {hip, u};
       if (ankle < amin.value) amin = {ankle, u};
     }
     knee_max.push_back(kmax.value);
     knee_max_at.push_back(kmax.at);
+    knee_load.push_back(kload.value);
+    knee_load_at.push_back(kload.at);
     hip_max.push_back(hmax.value);
-    hip_min.push_back(hmin);
+    hip_min.push_back(hmin.value);
+    hip_min_at.push_back(hmin.at);
     ankle_min.push_back(amin.value);
     ankle_min_at.push_back(amin.at);
   }
   std::printf(
-      "speed %.1f: knee peak %.1f at %.0f%%, knee at HS %.1f, hip %.1f..%.1f, ankle min %.1f at "
-      "%.0f%%\n",
-      GetParam(), mean(knee_max), 100 * mean(knee_max_at), mean(knee_hs), mean(hip_min),
-      mean(hip_max), mean(ankle_min), 100 * mean(ankle_min_at));
+      "speed %.1f: knee peak %.1f at %.0f%%, loading %.1f at %.0f%%, at HS %.1f; hip %.1f at "
+      "%.0f%%..%.1f; ankle min %.1f at %.0f%%\n",
+      GetParam(), mean(knee_max), 100 * mean(knee_max_at), mean(knee_load),
+      100 * mean(knee_load_at), mean(knee_hs), mean(hip_min), 100 * mean(hip_min_at), mean(hip_max),
+      mean(ankle_min), 100 * mean(ankle_min_at));
   EXPECT_NEAR(mean(knee_max), 62.0, 7.0);
   EXPECT_NEAR(mean(knee_max_at), 0.71, 0.05);
+  EXPECT_NEAR(mean(knee_load), 18.0, 7.0);  // loading response
+  EXPECT_NEAR(mean(knee_load_at), 0.12, 0.05);
   EXPECT_NEAR(mean(knee_hs), 5.0, 7.0);
   EXPECT_NEAR(mean(hip_max), 32.0, 7.0);
-  // Hip extension shrinks at slow speed (Koopman et al. 2014): within the SD at 1.2 m/s, within
-  // 9 deg at 0.8 m/s.
-  EXPECT_NEAR(mean(hip_min), -10.0, GetParam() >= 1.0 ? 7.0 : 9.0);
-  // Known gap: peak plantarflexion at toe-off comes out 26-30 deg against the normative 15 +- 7,
-  // because the rigid foot pivots on its toe ball in pre-swing while the trailing leg follows its
-  // planted foot. The timing is right. Bounded here so it cannot get worse unnoticed.
-  EXPECT_GT(mean(ankle_min), -32.0);
-  EXPECT_LT(mean(ankle_min), -12.0);
+  EXPECT_NEAR(mean(hip_min), -10.0, 7.0);  // peak extension near 50 %
+  EXPECT_NEAR(mean(hip_min_at), 0.50, 0.05);
+  // Peak plantarflexion at toe-off.
+  EXPECT_NEAR(mean(ankle_min), -15.0, 7.0);
   EXPECT_NEAR(mean(ankle_min_at), 0.62, 0.05);
 }
 
@@ -211,6 +215,7 @@ TEST_P(NormalWalkTest, ContactEventsAgreeWithZeni) {
     return state.body.joint(j).x() - state.body.joint(Joint::kPelvis).x();
   };
   int checked = 0;
+  double worst_hs = 0, worst_to = 0;
   for (const GaitEvent& e : events) {
     const bool hs = e.kind == GaitEventKind::kHeelStrike;
     const Joint j = hs ? (e.side == 0 ? Joint::kHeelL : Joint::kHeelR)
@@ -223,14 +228,54 @@ TEST_P(NormalWalkTest, ContactEventsAgreeWithZeni) {
         best_t = t;
       }
     }
-    // Toe-off agrees within one 100 Hz sample. Known gap: the heel's most forward position comes
-    // 17-19 ms before contact (the normative hip curve peaks at 85 % and draws the heel back), so
-    // heel strikes are held to two samples here.
-    EXPECT_NEAR(best_t, e.t_s, hs ? 0.020 : 0.010)
+    EXPECT_NEAR(best_t, e.t_s, 0.010)
         << gait_event_name(e.kind) << " at " << e.t_s << " Zeni " << best_t;
+    double& worst = hs ? worst_hs : worst_to;
+    worst = std::max(worst, std::abs(best_t - e.t_s));
     ++checked;
   }
+  std::printf("speed %.1f: Zeni offsets up to %.1f ms (heel strike), %.1f ms (toe-off)\n",
+              GetParam(), worst_hs * 1e3, worst_to * 1e3);
   EXPECT_GE(checked, 25);
+}
+
+// The pelvis progresses steadily, as the body's centre does (forward speed varying by about
+// +-10 % within a step): within 2 cm of uniform progress, its speed within 20 % of the mean. The
+// rollator, pushed ahead of it, follows.
+TEST_P(NormalWalkTest, PelvisProgressesSmoothly) {
+  const Walk w = make_walk(GetParam(), "normal", true);
+  MotionState s;
+  std::vector<double> t, x, rollator;
+  for (double at = 1.0; at <= 11.0; at += 0.01) {
+    w.gait->evaluate(at, s);
+    t.push_back(at);
+    x.push_back(s.body.joint(Joint::kPelvis).x());
+    rollator.push_back(s.X_WR.translation().x());
+  }
+  // Least-squares line through the pelvis's progress.
+  const double mt = mean(t), mx = mean(x);
+  double sxy = 0, sxx = 0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    sxy += (t[i] - mt) * (x[i] - mx);
+    sxx += (t[i] - mt) * (t[i] - mt);
+  }
+  const double speed = sxy / sxx;
+  double surge = 0, speed_min = 1e9, speed_max = -1e9, rollator_speed_max = 0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    surge = std::max(surge, std::abs(x[i] - (mx + speed * (t[i] - mt))));
+    if (i == 0) continue;
+    const double v = (x[i] - x[i - 1]) / 0.01;
+    speed_min = std::min(speed_min, v);
+    speed_max = std::max(speed_max, v);
+    rollator_speed_max = std::max(rollator_speed_max, (rollator[i] - rollator[i - 1]) / 0.01);
+  }
+  std::printf("speed %.1f: pelvis %.3f m/s, surge +-%.1f mm, speed %.2f..%.2f, rollator max %.2f\n",
+              GetParam(), speed, surge * 1e3, speed_min, speed_max, rollator_speed_max);
+  EXPECT_NEAR(speed, GetParam(), 0.02 * GetParam());
+  EXPECT_LT(surge, 0.02);
+  EXPECT_GT(speed_min, 0.8 * speed);
+  EXPECT_LT(speed_max, 1.2 * speed);
+  EXPECT_LT(rollator_speed_max, 1.4 * speed);
 }
 
 INSTANTIATE_TEST_SUITE_P(Speeds, NormalWalkTest, ::testing::Values(0.8, 1.2));
@@ -381,12 +426,10 @@ TEST(GaitPatternTest, EachPatternDiffersFromNormalAsDescribed) {
   EXPECT_LT(park.toe_clearance, 0.7 * normal.toe_clearance);  // reduced toe lift
 
   const PatternFigures hemi = pattern_figures("hemiplegic_left");
-  // Stiff knee on the affected side. Known gap: REFERENCES.md's criterion (peak swing flexion
-  // below about 40-45 deg, or a between-limb difference over 17 deg) is not met yet: 46 deg and
-  // 15 deg come out, the IK to the swing foot bending the knee beyond its template. Held here at
-  // what is reached so it cannot get worse unnoticed.
-  EXPECT_LT(hemi.swing_knee_peak[0], 47.0);
-  EXPECT_GT(hemi.swing_knee_peak[1] - hemi.swing_knee_peak[0], 13.0);
+  // Stiff knee on the affected side (REFERENCES.md: peak swing flexion below about 40-45 deg, a
+  // between-limb difference over 17 deg).
+  EXPECT_LT(hemi.swing_knee_peak[0], 45.0);
+  EXPECT_GT(hemi.swing_knee_peak[1] - hemi.swing_knee_peak[0], 17.0);
   EXPECT_GT(hemi.swing_knee_peak[1], 50.0);  // the other side swings normally
   EXPECT_GT(hemi.left_swing_obliquity, normal.left_swing_obliquity + 3.0);  // hip hiking
 
@@ -420,6 +463,53 @@ TEST(GaitPatternTest, EachPatternDiffersFromNormalAsDescribed) {
       hemi.swing_knee_peak[0], hemi.swing_knee_peak[1], normal.obliquity_range,
       waddling.obliquity_range, normal.stance_foot_pitch, heel.stance_foot_pitch,
       normal.lateral_range, zigzag.lateral_range);
+}
+
+}  // namespace
+}  // namespace gaitbench::sim
+
+namespace gaitbench::sim {
+namespace {
+
+// Every pattern, and a variable walk, keeps its stance feet planted (skate under 5 mm a stance)
+// and out of the floor (sink under 2 mm).
+TEST(GaitPatternTest, EveryPatternKeepsItsFeetPlanted) {
+  const FootContactGeometry g = foot_contact_geometry(make_body_model({Sex::kMale, 1.75, 75.0}));
+  for (const std::string pattern :
+       {"normal", "parkinsonian", "hemiplegic_left", "hemiplegic_right", "steppage", "waddling",
+        "wide_base", "small_steps", "retropulsion", "zigzag", "variable"}) {
+    const bool variable = pattern == "variable";
+    const Walk w = make_walk(1.0, variable ? "normal" : pattern, false, variable ? 0.05 : 0.0, 3);
+    const auto events = detect_gait_events(*w.gait, 1.0, 7.0);
+    MotionState a, b;
+    double worst_skate = 0, worst_sink = 0;
+    for (size_t i = 0; i < events.size(); ++i) {
+      if (events[i].kind != GaitEventKind::kHeelStrike) continue;
+      size_t j = i + 1;
+      while (j < events.size() && events[j].side != events[i].side) ++j;
+      if (j >= events.size()) break;
+      const Segment foot = events[i].side == 0 ? Segment::kFootL : Segment::kFootR;
+      double skate = 0;
+      for (double t = events[i].t_s; t < events[j].t_s; t += 0.002) {
+        w.gait->evaluate(t, a);
+        w.gait->evaluate(std::min(t + 0.002, events[j].t_s), b);
+        const Pose& Xa = a.body.segment(foot);
+        worst_sink = std::min(worst_sink, foot_clearance(g, Xa));
+        const bool heel =
+            (Xa * g.p_FHeelBall).z() - g.heel_radius <= (Xa * g.p_FToeBall).z() - g.toe_radius;
+        const Eigen::Vector3d p_F =
+            (heel ? g.p_FHeelBall : g.p_FToeBall) +
+            Xa.linear().transpose() * Eigen::Vector3d(0, 0, -(heel ? g.heel_radius : g.toe_radius));
+        const Eigen::Vector3d slip = b.body.segment(foot) * p_F - Xa * p_F;
+        skate += std::hypot(slip.x(), slip.y());
+      }
+      worst_skate = std::max(worst_skate, skate);
+    }
+    std::printf("%-16s skate %.2f mm, sink %.3f mm\n", pattern.c_str(), worst_skate * 1e3,
+                worst_sink * 1e3);
+    EXPECT_LT(worst_skate, 0.005) << pattern;
+    EXPECT_GT(worst_sink, -0.002) << pattern;
+  }
 }
 
 }  // namespace
