@@ -39,9 +39,10 @@ TEST(DatasetInfoTest, AWholeDatasetIsComplete) {
   const DatasetInfo info = inspect_dataset(make_dataset(dir));
   EXPECT_TRUE(info.complete) << info.report();
   EXPECT_EQ(info.scene, "rollator_kinect_feet");
-  ASSERT_EQ(info.sensors.size(), 1u);
+  ASSERT_EQ(info.sensors.size(), 2u);  // the Kinect and the rear-wheel odometer
   EXPECT_EQ(info.sensors[0].frames, 4);
   EXPECT_EQ(info.sensors[0].type, "kinect_v1");
+  EXPECT_EQ(info.sensors[1].type, "wheel_odometer");
 }
 
 TEST(DatasetInfoTest, DamageIsReportedNotCrashedOn) {

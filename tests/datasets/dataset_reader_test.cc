@@ -62,7 +62,7 @@ TEST(DatasetReaderTest, ReadsBackWhatTheGeneratorWrote) {
   EXPECT_EQ(reader.name(), "rollator_kinect_feet");
   EXPECT_TRUE(reader.has_subject());
   EXPECT_EQ(reader.labels().at(13), "shank_r");
-  ASSERT_EQ(reader.sensors().size(), 1u);
+  ASSERT_EQ(reader.sensors().size(), 2u);  // the Kinect and the rear-wheel odometer
   const SensorCalibration& kinect = reader.sensor("kinect_feet");
   EXPECT_EQ(kinect.type, "kinect_v1");
   EXPECT_TRUE(kinect.has_images);

@@ -34,8 +34,8 @@ TEST(MotionFactoryTest, TreadmillRunFliesAndStaysOverTheBelt) {
   Simulator sim(scene_with(
       "rollator_kinect_feet.yaml",
       {"motion.type=treadmill_run", "motion.speed_mps=2.0833333333333335", "rollator.present=false",
-       "sensors.kinect_feet.mount=world", "sensors.kinect_feet.xyz_m=[0.1, 2.6, 0.9]",
-       "sensors.kinect_feet.rpy_deg=[0, 5, -90]"}));
+       "sensors={kinect_feet: {type: kinect_v1, mount: world, xyz_m: [0.1, 2.6, 0.9], "
+       "rpy_deg: [0, 5, -90]}}"}));
   const auto events = sim.gait_events();
   const auto strides = sim.strides(events);
   ASSERT_GE(strides.size(), 20u);
