@@ -81,6 +81,14 @@ DatasetWriter::DatasetWriter(fs::path dir, const sim::Simulator& simulator,
   std::vector<std::string> angles_header{"t_s"};
   for (int i = 0; i < sim::kAngleCount; ++i) angles_header.emplace_back(sim::angle_name(i));
   angles_ = std::make_unique<CsvFile>(dir_ / kAnglesFile, angles_header);
+  std::vector<std::string> segments_header{"t_s"};
+  for (int i = 0; i < sim::kSegmentCount; ++i) {
+    const std::string name(sim::segment_name(static_cast<sim::Segment>(i)));
+    for (const char* c : {"_x", "_y", "_z", "_qw", "_qx", "_qy", "_qz"}) {
+      segments_header.push_back(name + c);
+    }
+  }
+  segments_ = std::make_unique<CsvFile>(dir_ / kSegmentsFile, segments_header);
   for (const sim::DepthSensorInfo& info : simulator_.depth_sensors()) {
     SensorOut out;
     out.id = info.id;
@@ -198,6 +206,19 @@ void DatasetWriter::write_ground_truth(sim::Stamp t, const sim::MotionState& sta
   }
   angles_->end_row();
 
+  segments_->text(t.str());
+  for (int i = 0; i < sim::kSegmentCount; ++i) {
+    const sim::Pose& X_WS = state.body.X_WS[static_cast<size_t>(i)];
+    const Eigen::Quaterniond q(X_WS.linear());
+    for (int a = 0; a < 3; ++a) {
+      segments_->number(subject ? X_WS.translation()[a] : std::nan(""), kPositionDecimals);
+    }
+    for (const double c : {q.w(), q.x(), q.y(), q.z()}) {
+      segments_->number(subject ? c : std::nan(""), 9);
+    }
+  }
+  segments_->end_row();
+
   const Eigen::Vector3d& x = state.X_WR.translation();
   const Eigen::Quaterniond q(state.X_WR.linear());
   rollator_->text(t.str());
@@ -274,6 +295,7 @@ void DatasetWriter::finish() {
   joints_->close();
   rollator_->close();
   angles_->close();
+  segments_->close();
   ordered_json frames = ordered_json::object();
   for (std::vector<SensorOut>* group : {&sensors_, &scalars_}) {
     for (SensorOut& out : *group) {

@@ -75,6 +75,7 @@ class DatasetWriter {
   std::unique_ptr<CsvFile> joints_;
   std::unique_ptr<CsvFile> rollator_;
   std::unique_ptr<CsvFile> angles_;
+  std::unique_ptr<CsvFile> segments_;
   std::vector<SensorOut> sensors_;
   std::vector<SensorOut> scalars_;  // readings.csv in place of frames.csv
   std::vector<std::unique_ptr<RgbSensorWriter>> rgb_;

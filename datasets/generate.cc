@@ -84,6 +84,8 @@ std::string GenerateSummary::full() const {
   s << "  " << (out / "gt/joints.csv").string() << "   " << ground_truth_samples
     << " ground-truth samples of 23 joints and the centre of mass, world frame, metres\n";
   s << "  " << (out / "gt/angles.csv").string() << "   the joint angles of CONTRACTS.md, degrees\n";
+  s << "  " << (out / "gt/segments.csv").string()
+    << " every segment's pose X_WS (position, quaternion)\n";
   s << "  " << (out / "gt/rollator.csv").string() << " the rollator pose X_WR\n";
   s << "  " << (out / "gt/events.csv").string()
     << "   heel strikes and toe-offs from foot-floor contact\n";

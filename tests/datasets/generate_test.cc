@@ -2,10 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "datasets/png_io.h"
 #include "same_files.h"
@@ -71,6 +75,34 @@ TEST(GenerateTest, WritesTheDatasetFormatWithManifestLast) {
   const std::string joints = slurp(options.out / "gt/joints.csv");
   EXPECT_EQ(line_count(joints), 1u + 39u);
   EXPECT_NE(joints.find("com_x,com_y,com_z\n"), std::string::npos);
+  // Segment poses beside the joints: a frame per segment, its origin at its proximal joint (the
+  // left shank's at the left knee).
+  const std::string segments = slurp(options.out / "gt/segments.csv");
+  EXPECT_EQ(line_count(segments), 1u + 39u);
+  const auto cells = [](const std::string& text, int line) {
+    std::istringstream in(text);
+    std::string row;
+    for (int i = 0; i <= line; ++i) std::getline(in, row);
+    std::vector<std::string> out;
+    std::istringstream r(row);
+    for (std::string c; std::getline(r, c, ',');) out.push_back(c);
+    return out;
+  };
+  const std::vector<std::string> seg_header = cells(segments, 0), seg_row = cells(segments, 20);
+  const std::vector<std::string> joint_header = cells(joints, 0), joint_row = cells(joints, 20);
+  ASSERT_EQ(seg_header.size(), 1u + 15u * 7u);
+  const auto column = [](const std::vector<std::string>& header, const std::string& name) {
+    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  for (const char* axis : {"_x", "_y", "_z"}) {
+    EXPECT_NEAR(std::stod(seg_row[column(seg_header, std::string("shank_l") + axis)]),
+                std::stod(joint_row[column(joint_header, std::string("knee_l") + axis)]), 2e-6);
+  }
+  double norm = 0;
+  for (const char* c : {"_qw", "_qx", "_qy", "_qz"}) {
+    norm += std::pow(std::stod(seg_row[column(seg_header, std::string("foot_r") + c)]), 2);
+  }
+  EXPECT_NEAR(norm, 1.0, 1e-8);
 
   const auto intrinsics = nlohmann::json::parse(slurp(sensor / "intrinsics.json"));
   EXPECT_EQ(intrinsics["width"], 640);
