@@ -129,6 +129,67 @@ TEST(SensorChecksTest, KinectWallTooNearGivesNoReading) {
   for (size_t i = 0; i < frame.depth_mm.size(); ++i) ASSERT_EQ(frame.depth_mm.data()[i], 0);
 }
 
+// Depth comes in the device's levels: each reading is the rounded depth of a whole number k of
+// 1/8 px disparity steps, z_k = 8 f b / k (f = 580 px, b = 7.5 cm), at every wall distance.
+TEST(SensorChecksTest, KinectWallDepthFallsOnTheDisparityGrid) {
+  for (const double distance : {1.0, 2.0, 3.0}) {
+    Simulator simulator(
+        check_scene("kinect_wall.yaml", {"targets.0.distance_m=" + std::to_string(distance)}));
+    DepthFrame frame;
+    simulator.render_depth_frame(0, 0, frame);
+    const double k8fb = 8.0 * 580.0 * 0.075 * 1000.0;  // mm x steps
+    int checked = 0;
+    for (size_t i = 0; i < frame.depth_mm.size(); i += 97) {
+      const uint16_t z = frame.depth_mm.data()[i];
+      if (z == 0) continue;
+      const double k = std::round(k8fb / z);
+      ASSERT_EQ(z, static_cast<uint16_t>(std::lround(k8fb / k))) << "at " << distance << " m";
+      ++checked;
+    }
+    EXPECT_GT(checked, 2000);
+  }
+}
+
+// A box before the wall casts its projector shadow on the -u side of its image, as wide as the
+// geometry says (f b (1/z_box - 1/z_wall) = 21.75 px for the front face at 1 m and the wall at
+// 2 m); its +u edge has only the correlation window's band.
+TEST(SensorChecksTest, KinectWallBoxShadowFallsOnTheProjectorsSide) {
+  // The box in the Kinect's body frame (x along the view, y left, z up): front face at 1.0 m.
+  Simulator simulator(check_scene(
+      "kinect_wall.yaml",
+      {"targets=[{type: plane, frame: kinect, distance_m: 2.0, plane_size_m: [8, 8]}, {type: box, "
+       "frame: kinect, size_m: [0.2, 0.4, 0.4], xyz_m: [1.1, 0, 0]}]"}));
+  DepthFrame frame;
+  double left_band = 0, right_band = 0;
+  int rows = 0;
+  for (int f = 0; f < 3; ++f) {
+    simulator.render_depth_frame(0, f, frame);
+    for (int v = 200; v < 280; v += 4) {
+      // The box's columns: nearer than 1.5 m.
+      int first = -1, last = -1;
+      for (int u = 0; u < 640; ++u) {
+        const uint16_t z = frame.depth_mm.at(u, v);
+        if (z > 0 && z < 1500) {
+          if (first < 0) first = u;
+          last = u;
+        }
+      }
+      ASSERT_GT(first, 100);
+      ASSERT_LT(last, 540);
+      int l = 0, r = 0;
+      for (int u = first - 1; u >= first - 40; --u) l += frame.depth_mm.at(u, v) == 0 ? 1 : 0;
+      for (int u = last + 1; u <= last + 40; ++u) r += frame.depth_mm.at(u, v) == 0 ? 1 : 0;
+      left_band += l;
+      right_band += r;
+      ++rows;
+    }
+  }
+  left_band /= rows;
+  right_band /= rows;
+  EXPECT_NEAR(left_band, 21.75, 3.0);
+  EXPECT_LT(right_band, 8.0);  // the window's half width and a little lateral noise
+}
+
 TEST(SensorChecksTest, TofWallNoiseAtTwoMetres) {
   Simulator simulator(check_scene("tof_wall.yaml"));
   ASSERT_EQ(simulator.depth_sensors().size(), 1u);
@@ -186,6 +247,38 @@ TEST(SensorChecksTest, TofWallBeyondTheAmbiguityRangeWraps) {
   // 30 MHz: c / 2f = 4.997 m, so a wall at 6 m reads about 1 m (the mean of 192 pixels; the
   // noise at that amplitude is about 40 mm a pixel, plus the +-10 mm device offset).
   EXPECT_NEAR(sum / n, 1003.0, 15.0);
+}
+
+// Mixed pixels: along the edge of a box 1 m before the wall (rolled 10 deg, so its edges cross
+// the sub-sample grid), pixels that straddle both surfaces read depths between the two (their
+// returns add in phase space); with mixing off each pixel reads one surface or the other.
+TEST(SensorChecksTest, TofWallStepEdgeHasMixedPixels) {
+  const std::vector<std::string> box = {
+      "targets=[{type: plane, frame: tof, distance_m: 2.0, plane_size_m: [8, 8]}, {type: box, "
+      "frame: tof, size_m: [0.2, 0.6, 0.6], xyz_m: [1.1, 0, 0], rpy_deg: [10, 0, 0]}]"};
+  Simulator simulator(check_scene("tof_wall.yaml", box));
+  DepthFrame frame;
+  simulator.render_depth_frame(0, 0, frame);
+  int between = 0;
+  for (int v = 50; v < 94; ++v) {
+    for (int u = 0; u < 176; ++u) {
+      const uint16_t z = frame.depth_mm.at(u, v);
+      between += z > 1150 && z < 1850 ? 1 : 0;  // well clear of both surfaces' noise
+    }
+  }
+  EXPECT_GT(between, 20);  // measured 36 over the 44 rows and two edges
+  std::vector<std::string> unmixed = box;
+  unmixed.push_back("sensors.tof.noise_effects.mixed_pixels=false");
+  Simulator clean(check_scene("tof_wall.yaml", unmixed));
+  clean.render_depth_frame(0, 0, frame);
+  int clean_between = 0;
+  for (int v = 50; v < 94; ++v) {
+    for (int u = 0; u < 176; ++u) {
+      const uint16_t z = frame.depth_mm.at(u, v);
+      clean_between += z > 1150 && z < 1850 ? 1 : 0;
+    }
+  }
+  EXPECT_LT(clean_between, between / 10);
 }
 
 }  // namespace
