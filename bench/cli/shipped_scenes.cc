@@ -26,14 +26,24 @@ std::vector<ShippedScene> shipped_scenes() {
     scene.path = it->path();
     scene.name = fs::relative(it->path(), root, ec).replace_extension().generic_string();
     std::ifstream in(it->path());
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.rfind('#', 0) == 0) {
-        scene.summary = line.substr(line.find_first_not_of("# ") == std::string::npos
-                                        ? line.size()
-                                        : line.find_first_not_of("# "));
-        break;
-      }
+    // The summary: the first sentence of the leading comment, on one line (long ones cut at a
+    // word, with an ellipsis).
+    std::string line, comment;
+    while (std::getline(in, line) && line.rfind('#', 0) == 0) {
+      const size_t start = line.find_first_not_of("# ");
+      if (start == std::string::npos) continue;
+      comment += (comment.empty() ? "" : " ") + line.substr(start);
+    }
+    size_t end = comment.find(". ");
+    while (end != std::string::npos && end >= 2 && comment.compare(end - 2, 2, "al") == 0) {
+      end = comment.find(". ", end + 1);  // "et al." ends no sentence
+    }
+    scene.summary = end == std::string::npos ? comment : comment.substr(0, end + 1);
+    constexpr size_t kMaxSummary = 150;
+    if (scene.summary.size() > kMaxSummary) {
+      end = scene.summary.rfind(' ', kMaxSummary - 3);
+      scene.summary =
+          scene.summary.substr(0, end == std::string::npos ? kMaxSummary - 3 : end) + "...";
     }
     scenes.push_back(std::move(scene));
   }
