@@ -1,6 +1,6 @@
-// End-to-end generation of the reference Kinect scene (640x480, GT, PNG to disk): frames per
-// second and the real-time factor against the DESIGN.md budget of 10x real time on 2 cores, with
-// the frame pipeline's worker and without.
+// End-to-end generation, written to disk: the reference Kinect scene (640x480, GT, PNG) with the
+// frame pipeline's worker and without, against the DESIGN.md budget of 10x real time on 2 cores;
+// and every shipped source-system scene (budget: real time), 2 simulated seconds each.
 
 #include <benchmark/benchmark.h>
 
@@ -49,6 +49,49 @@ BENCHMARK(BM_GenerateRollatorKinectFeet)
     ->ArgNames({"frames", "threads"})
     ->Args({60, 1})
     ->Args({60, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_GenerateShippedScene(benchmark::State& state, const std::string& name) {
+  const gaitbench::sim::Scene scene =
+      gaitbench::sim::load_scene(std::string(GAITBENCH_SOURCE_DIR) + "/scenes/" + name + ".yaml");
+  const fs::path root = fs::temp_directory_path() / ("gaitbench_generate_benchmark_" + name);
+  double simulated_s = 0;
+  double wall_s = 0;
+  int run = 0;
+  for (auto _ : state) {
+    const fs::path out = root / std::to_string(run++);
+    fs::remove_all(out);
+    gaitbench::datasets::GenerateOptions options;
+    options.out = out;
+    options.duration_s = 2.0;
+    const auto summary = gaitbench::datasets::generate_dataset(scene, options);
+    simulated_s += summary.duration_s;
+    wall_s += summary.wall_s;
+    fs::remove_all(out);
+  }
+  state.counters["real_time_factor"] = simulated_s / wall_s;
+  fs::remove_all(root);
+}
+BENCHMARK_CAPTURE(BM_GenerateShippedScene, rollator_kinect_feet, "rollator_kinect_feet")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_GenerateShippedScene, robuwalker_tof_ir, "robuwalker_tof_ir")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_GenerateShippedScene, walker_dual_kinect, "walker_dual_kinect")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_GenerateShippedScene, treadmill_webcams_bb, "treadmill_webcams_bb")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_GenerateShippedScene, treadmill_webcams_ll, "treadmill_webcams_ll")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_GenerateShippedScene, treadmill_webcams_bl, "treadmill_webcams_bl")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_GenerateShippedScene, sitar_reaching, "sitar_reaching")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
