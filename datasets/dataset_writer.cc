@@ -7,6 +7,7 @@
 
 #include "datasets/checksums.h"
 #include "datasets/dataset_format.h"
+#include "datasets/sensor_tables.h"
 #include "sim/core/errors.h"
 #include "sim/core/part_labels.h"
 #include "sim/core/units.h"
@@ -27,26 +28,6 @@ std::vector<std::string> joints_header(bool with_com) {
   if (with_com) add("com");
   return header;
 }
-
-std::vector<std::string> frames_header() {
-  std::vector<std::string> header{"frame", "t_s", "file"};
-  for (int j = 0; j < sim::kJointCount; ++j) {
-    const std::string name(sim::joint_name(static_cast<sim::Joint>(j)));
-    for (const char* axis : {"_x", "_y", "_z"}) header.push_back(name + axis);
-  }
-  for (int j = 0; j < sim::kJointCount; ++j) {
-    header.push_back(std::string(sim::joint_name(static_cast<sim::Joint>(j))) + "_vis");
-  }
-  return header;
-}
-
-ordered_json pose_json(const sim::Pose& X) {
-  const Eigen::Quaterniond q(X.linear());
-  const Eigen::Vector3d& t = X.translation();
-  return {{"xyz_m", {t.x(), t.y(), t.z()}}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
-}
-
-constexpr int kPositionDecimals = 6;  // micrometres
 
 }  // namespace
 
@@ -247,12 +228,7 @@ void DatasetWriter::write_depth_frame(size_t sensor, const sim::DepthFrame& fram
     write_png(out.dir / "amplitude" / name, amplitude_, options_.png);
   }
   CsvFile& csv = *out.frames;
-  csv.integer(frame.index).text(frame.stamp.str()).text("depth/" + name);
-  for (const Eigen::Vector3d& p : frame.p_RJ) {
-    for (int a = 0; a < 3; ++a) csv.number(p[a], kPositionDecimals);
-  }
-  for (const bool v : frame.visible) csv.integer(v ? 1 : 0);
-  csv.end_row();
+  write_frames_row(csv, frame.index, frame.stamp.str(), "depth/" + name, frame.p_RJ, frame.visible);
   csv.flush();  // after the images: a row on disk means its frame is whole (resume.h)
   ++out.frame_count;
 }

@@ -6,6 +6,7 @@
 
 #include "datasets/dataset_format.h"
 #include "datasets/file_util.h"
+#include "datasets/sensor_tables.h"
 #include "sim/body/body25_landmarks.h"
 
 namespace gaitbench::datasets {
@@ -16,31 +17,12 @@ using nlohmann::ordered_json;
 
 constexpr int kPixelDecimals = 3;
 constexpr int kConfidenceDecimals = 4;
-constexpr int kPositionDecimals = 6;  // micrometres, as the depth sensors' frames.csv
-
-ordered_json pose_json(const sim::Pose& X) {
-  const Eigen::Quaterniond q(X.linear());
-  const Eigen::Vector3d& t = X.translation();
-  return {{"xyz_m", {t.x(), t.y(), t.z()}}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
-}
 
 std::vector<std::string> keypoint_header(const char* last) {
   std::vector<std::string> header{"frame", "t_s"};
   for (int k = 0; k < sim::kBody25Count; ++k) {
     const std::string name(sim::body25_name(k));
     for (const char* suffix : {"_u", "_v", last}) header.push_back(name + suffix);
-  }
-  return header;
-}
-
-std::vector<std::string> frames_header() {
-  std::vector<std::string> header{"frame", "t_s", "file"};
-  for (int j = 0; j < sim::kJointCount; ++j) {
-    const std::string name(sim::joint_name(static_cast<sim::Joint>(j)));
-    for (const char* axis : {"_x", "_y", "_z"}) header.push_back(name + axis);
-  }
-  for (int j = 0; j < sim::kJointCount; ++j) {
-    header.push_back(std::string(sim::joint_name(static_cast<sim::Joint>(j))) + "_vis");
   }
   return header;
 }
@@ -124,13 +106,7 @@ void RgbSensorWriter::write(const sim::RgbFrame& frame) {
     file = "preview/" + frame_file_name(frame.index);
     write_png(dir_ / file, frame.preview, png_);
   }
-  CsvFile& csv = *frames_;
-  csv.integer(frame.index).text(t).text(file);
-  for (const Eigen::Vector3d& p : frame.p_RJ) {
-    for (int a = 0; a < 3; ++a) csv.number(p[a], kPositionDecimals);
-  }
-  for (const bool v : frame.visible) csv.integer(v ? 1 : 0);
-  csv.end_row();
+  write_frames_row(*frames_, frame.index, t, file, frame.p_RJ, frame.visible);
 
   if (info_.openpose_json) write_openpose_json(frame);
   ++frame_count_;

@@ -1,0 +1,32 @@
+#pragma once
+// What every camera's directory shares, whatever the sensor: the frames.csv layout (frame, t_s,
+// file, then each joint in the rollator frame and whether it is seen) and the pose records of
+// extrinsics.json. One place, so the depth and RGB writers (and readers) agree.
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "datasets/csv_file.h"
+#include "sim/body/skeleton.h"
+#include "sim/core/pose.h"
+
+namespace gaitbench::datasets {
+
+inline constexpr int kPositionDecimals = 6;  // metres to micrometres in every CSV
+
+// frames.csv's header: frame, t_s, file, <joint>_x, _y, _z for every joint, then <joint>_vis.
+std::vector<std::string> frames_header();
+
+// One frames.csv row (file may be empty: an RGB frame without a preview).
+void write_frames_row(CsvFile& csv, int64_t frame, const std::string& t_s, const std::string& file,
+                      const std::array<Eigen::Vector3d, sim::kJointCount>& p_RJ,
+                      const std::array<bool, sim::kJointCount>& visible);
+
+// {"xyz_m": [x, y, z], "quaternion_wxyz": [w, x, y, z]} (extrinsics.json).
+nlohmann::ordered_json pose_json(const sim::Pose& X);
+
+}  // namespace gaitbench::datasets
