@@ -486,24 +486,31 @@ std::optional<Stamp> Simulator::depth_frame_time(size_t sensor, int64_t frame) c
   return timing.stamp;
 }
 
+RenderCamera Simulator::render_view(Stamp t, bool on_rollator, const Pose& X_MC,
+                                    const PinholeCamera& intrinsics, double far_m) {
+  motion_at(t, state_);
+  const auto& objects = world_->objects();
+  for (size_t i = 0; i < objects.size(); ++i) {
+    draw_items_[i] = {handles_[i], object_pose(objects[i], state_)};
+  }
+  RenderCamera camera;
+  camera.intrinsics = intrinsics;
+  camera.X_WC = (on_rollator ? state_.X_WR : Pose::Identity()) * X_MC;
+  camera.near_m = 0.05;
+  camera.far_m = far_m;
+  renderer_->render(camera, draw_items_, render_out_);
+  return camera;
+}
+
 void Simulator::render_depth_frame(size_t sensor, int64_t frame, DepthFrame& out) {
   const DepthSensorInfo& info = depth_sensors_.at(sensor);
   DepthModel& model = *models_[sensor];
   out.index = frame;
   // A dropped Kinect frame is still rendered when asked for (tests do), at its nominal time.
   out.stamp = depth_frame_time(sensor, frame).value_or(Stamp::of_frame(frame, info.rate_hz));
-  motion_at(out.stamp, state_);
-
-  const auto& objects = world_->objects();
-  for (size_t i = 0; i < objects.size(); ++i) {
-    draw_items_[i] = {handles_[i], object_pose(objects[i], state_)};
-  }
-  RenderCamera camera;
-  camera.intrinsics = info.render_camera;
-  camera.X_WC = (info.on_rollator ? state_.X_WR : Pose::Identity()) * info.X_MC;
-  camera.near_m = 0.05;
-  camera.far_m = std::max(30.0, 2.0 * info.max_range_m);
-  renderer_->render(camera, draw_items_, render_out_);
+  const RenderCamera camera =
+      render_view(out.stamp, info.on_rollator, info.X_MC, info.render_camera,
+                  std::max(30.0, 2.0 * info.max_range_m));
 
   const DepthImageF* clean = &render_out_.depth;
   const LabelImage* labels = &render_out_.labels;
@@ -535,7 +542,6 @@ void Simulator::render_depth_frame(size_t sensor, int64_t frame, DepthFrame& out
     out.labels.resize(labels->width(), labels->height());
   }
   std::copy(labels->data(), labels->data() + labels->size(), out.labels.data());
-  camera.intrinsics = info.camera;
   compute_visibility(info, camera.X_WC, state_, *clean, *labels, out);
 }
 

@@ -152,6 +152,10 @@ class Simulator {
   void render_rgb_frame(size_t sensor, int64_t frame, RgbFrame& out, bool preview = false);
 
  private:
+  // Poses everything at time t (state_, draw_items_) and renders it into render_out_ from a
+  // camera at X_MC on its mount; returns that camera.
+  RenderCamera render_view(Stamp t, bool on_rollator, const Pose& X_MC,
+                           const PinholeCamera& intrinsics, double far_m);
   void build_targets();
   void compute_visibility(const DepthSensorInfo& info, const Pose& X_WC, const MotionState& state,
                           const DepthImageF& clean, const LabelImage& labels,

@@ -95,18 +95,8 @@ void Simulator::render_rgb_frame(size_t sensor, int64_t frame, RgbFrame& out, bo
   RgbModel& model = *rgb_models_[sensor];
   out.index = frame;
   out.stamp = rgb_frame_time(sensor, frame);
-  motion_at(out.stamp, state_);
-
-  const auto& objects = world_->objects();
-  for (size_t i = 0; i < objects.size(); ++i) {
-    draw_items_[i] = {handles_[i], object_pose(objects[i], state_)};
-  }
-  RenderCamera camera;
-  camera.intrinsics = info.render_camera;
-  camera.X_WC = (info.on_rollator ? state_.X_WR : Pose::Identity()) * info.X_MC;
-  camera.near_m = 0.05;
-  camera.far_m = 30.0;
-  renderer_->render(camera, draw_items_, render_out_);
+  const RenderCamera camera =
+      render_view(out.stamp, info.on_rollator, info.X_MC, info.render_camera, 30.0);
 
   if (body_) {
     body25_positions(model.landmarks, state_.body, model.p_W);
