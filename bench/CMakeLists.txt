@@ -8,6 +8,10 @@ target_link_libraries(gaitbench_bench
 target_compile_definitions(gaitbench_bench PRIVATE
   GAITBENCH_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gaitbench_set_warnings(gaitbench_bench)
+# The report: report.html and its SVG plots (harness/report.h).
+target_sources(gaitbench_bench PRIVATE harness/report.cc harness/report_data.cc
+  harness/report_strip.cc harness/svg_plot.cc)
+target_link_libraries(gaitbench_bench PUBLIC nlohmann_json::nlohmann_json)
 
 add_executable(gaitbench cli/main.cc)
 target_link_libraries(gaitbench PRIVATE gaitbench_bench)

@@ -1,0 +1,2 @@
+gaitbench_add_test(bench_report_test SOURCES svg_plot_test.cc report_test.cc report_fixture.cc
+  LIBS gaitbench_bench)
