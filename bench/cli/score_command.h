@@ -1,0 +1,26 @@
+#pragma once
+// `gaitbench score --dataset DIR --estimates FILE [--events FILE] [--sensor ID] [--out DIR]
+// [--all-joints]` (CONTRACTS.md): scores a tracker written in any language from its CSV; writes
+// the results directory (results.json, ...) to --out and prints the brief summary.
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace gaitbench::bench {
+
+struct ScoreArgs {
+  std::string dataset;
+  std::string estimates;
+  std::string events;
+  std::string sensor;
+  std::string out;
+  std::string tracker = "estimates";  // the name results.json gives the tracker
+  bool all_joints = false;
+  bool full = false;  // print every figure, not only the brief line
+};
+
+CLI::App* add_score_command(CLI::App& app, ScoreArgs& args);
+// Returns the exit code; bad input is thrown as sim::InputError (exit 2).
+int run_score(const ScoreArgs& args);
+
+}  // namespace gaitbench::bench
