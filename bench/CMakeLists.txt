@@ -8,6 +8,12 @@ target_link_libraries(gaitbench_bench
 target_compile_definitions(gaitbench_bench PRIVATE
   GAITBENCH_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gaitbench_set_warnings(gaitbench_bench)
+# metrics/: pure scoring, results.json, estimates CSV, results directories (issue 6); cli/ score
+# and compare commands.
+target_sources(gaitbench_bench PRIVATE
+  metrics/score.cc metrics/results_json.cc metrics/estimates_csv.cc metrics/results_dir.cc
+  metrics/dataset_truth.cc metrics/compare.cc cli/score_command.cc cli/compare_command.cc)
+target_link_libraries(gaitbench_bench PUBLIC nlohmann_json::nlohmann_json)
 
 add_executable(gaitbench cli/main.cc)
 target_link_libraries(gaitbench PRIVATE gaitbench_bench)

@@ -8,7 +8,9 @@
 // minute for gait parameters, milliseconds for event timing and latency. A figure with no data
 // (n = 0) is NaN (null in results.json).
 
+#include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -33,6 +35,9 @@ struct ScoreOptions {
   int drop_last_strides = 1;
   // A tracker's stride matches a true stride when their heel strikes are this close, s.
   double stride_match_tolerance_s = 0.2;
+  // Zeni events: a heel peak (toe trough) must be the extreme within +- this window, s; below
+  // half the shortest stride (running at 180 spm: 0.67 s).
+  double zeni_window_s = 0.25;
   // Throws sim::ParamError naming the field.
   void validate() const;
 };
@@ -180,6 +185,7 @@ EventScore match_events(const std::vector<double>& truth_s, const std::vector<do
 // toe_x - ref_x.
 std::vector<sim::GaitEvent> zeni_events(const std::vector<double>& t_s,
                                         const std::array<std::vector<double>, 2>& heel_rel_x,
-                                        const std::array<std::vector<double>, 2>& toe_rel_x);
+                                        const std::array<std::vector<double>, 2>& toe_rel_x,
+                                        double window_s = 0.25);
 
 }  // namespace gaitbench::bench

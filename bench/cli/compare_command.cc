@@ -1,0 +1,1 @@
+#include "bench/cli/compare_command.h"

@@ -1,0 +1,1 @@
+#include "bench/cli/score_command.h"

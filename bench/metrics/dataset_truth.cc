@@ -1,0 +1,1 @@
+#include "bench/metrics/dataset_truth.h"

@@ -1,0 +1,1 @@
+#include "bench/metrics/estimates_csv.h"

@@ -1,0 +1,1 @@
+#include "bench/metrics/results_dir.h"
