@@ -10,7 +10,7 @@ target_compile_definitions(gaitbench_bench PRIVATE
 gaitbench_set_warnings(gaitbench_bench)
 # The report: report.html and its SVG plots (harness/report.h).
 target_sources(gaitbench_bench PRIVATE harness/report.cc harness/report_data.cc
-  harness/report_strip.cc harness/svg_plot.cc)
+  harness/report_strip.cc harness/svg_plot.cc cli/report_command.cc)
 # metrics/: pure scoring, results.json, estimates CSV, results directories (issue 6); cli/ score
 # and compare commands.
 target_sources(gaitbench_bench PRIVATE

@@ -10,6 +10,8 @@
 
 #include "../../datasets/test_dir.h"
 #include "bench/harness/report_strip.h"
+#include "bench/metrics/results_json.h"
+#include "bench/metrics/score.h"
 #include "report_fixture.h"
 #include "sim/core/errors.h"
 
@@ -208,12 +210,14 @@ TEST(ReportChromiumTest, PlotsAndDepthFramesRender) {
   if (!chromium) GTEST_SKIP() << "chromium is not installed (Debian package chromium, ci/setup)";
   TestDir dir;
   ReportEntry second = walking_entry();
-  second.run.tracker = second.results["tracker"] = "noisier";
+  second.run.tracker = "noisier";
+  second.run.reference = false;
   for (EstimateRow& row : second.run.estimates.rows) {
     for (auto& p : row.p_RJ) {
       if (p) p->z() += 0.03;
     }
   }
+  second.results = results_to_json(score(second.run));
   const fs::path html = dir / "report.html";
   write_report(html, {walking_entry(), second});
   const std::string page = slurp(html);
