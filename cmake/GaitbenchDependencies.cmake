@@ -45,6 +45,12 @@ if(GAITBENCH_TESTS)
   find_library(GAITBENCH_FREENECT_SYNC freenect_sync REQUIRED)
   find_path(GAITBENCH_FREENECT_INCLUDE libfreenect_sync.h PATH_SUFFIXES libfreenect REQUIRED)
   find_program(GAITBENCH_FAKENECT fakenect REQUIRED)
+  # Headless Chromium (Debian's chromium): the report test opens report.html in it; without it
+  # those tests skip, saying why.
+  find_program(GAITBENCH_CHROMIUM NAMES chromium chromium-browser)
+  if(NOT GAITBENCH_CHROMIUM)
+    message(STATUS "chromium not found: the report's browser tests will skip (ci/setup installs it)")
+  endif()
 endif()
 if(GAITBENCH_BENCH)
   find_package(benchmark REQUIRED)

@@ -236,7 +236,7 @@ std::string joint_plot(const RunView& v, int joint, int axis, int colour) {
       std::string(sim::joint_name(static_cast<sim::Joint>(joint))) + " " + "xyz"[axis];
   plot.frame.x_label = "time, s";
   plot.frame.y_label = std::string(1, "xyz"[axis]) + ", m";
-  plot.frame.width_px = 400;
+  plot.frame.width_px = 380;
   plot.frame.height_px = 210;
   if (any_unseen) plot.series.push_back(std::move(unseen));
   plot.series.push_back(std::move(seen));
@@ -262,7 +262,7 @@ std::string angle_plot(const RunView& v, int angle, int colour) {
   plot.frame.title = std::string(sim::angle_name(angle));
   plot.frame.x_label = "time, s";
   plot.frame.y_label = "degrees";
-  plot.frame.width_px = 400;
+  plot.frame.width_px = 380;
   plot.frame.height_px = 210;
   plot.series.push_back(std::move(truth));
   plot.series.push_back(std::move(est));
