@@ -461,11 +461,6 @@ std::string run_section(const RunView& v, size_t k, const ReportOptions& options
          esc(v.scene) + " <span class=\"muted\">seed " + esc(v.seed) + ", sensor " + esc(v.sensor) +
          "</span></h2>";
   out += summary_table(v);
-  out += trajectories(v, colour);
-  out += joint_errors(v, colour);
-  out += angle_tables(v);
-  out += gait_tables(v);
-  out += latency(v, colour);
   out += "<h3>Depth frames</h3>";
   const std::string strip = render_strip(run, v.matched, options.strip_frames);
   out += strip.empty()
@@ -473,6 +468,11 @@ std::string run_section(const RunView& v, size_t k, const ReportOptions& options
              : "<p>What the sensor saw (colour: distance), with the true skeleton (white) and the "
                "estimate (cyan, dashed) projected through the sensor's camera.</p>" +
                    strip;
+  out += trajectories(v, colour);
+  out += joint_errors(v, colour);
+  out += angle_tables(v);
+  out += gait_tables(v);
+  out += latency(v, colour);
   out += "</section>";
   return out;
 }
@@ -501,8 +501,8 @@ table.summary td:first-child{color:#555}
 .plots{display:flex;flex-wrap:wrap;gap:10px;margin:6px 0}
 .plots svg{border:1px solid #e4e4e4;border-radius:4px}
 .strip{display:flex;flex-wrap:wrap;gap:10px}
-figure.depth-frame{margin:0;width:320px}
-.overlay-box{position:relative;width:320px;line-height:0}
+figure.depth-frame{margin:0;width:286px}
+.overlay-box{position:relative;width:286px;line-height:0}
 .overlay-box img{width:100%;height:auto;display:block;border-radius:3px;image-rendering:pixelated}
 .overlay-box svg.overlay{position:absolute;left:0;top:0;width:100%;height:100%}
 figcaption{font-size:12px;color:#555;padding:3px 0}
