@@ -164,7 +164,8 @@ class Canvas {
         const double py = sy(r.value);
         if (py < top() - 0.5 || py > bottom() + 0.5) continue;
         line(left(), py, right(), py, r.colour, 1.5, r.dashed);
-        text(right() - 3, py - 3, r.label, "end", 10.0);
+        // Above the line, or below it when the line runs along the top of the plot.
+        text(right() - 3, py - 3 < top() + 10 ? py + 11 : py - 3, r.label, "end", 10.0);
       }
     }
   }
