@@ -2,6 +2,10 @@
 
 #include <stdexcept>
 
+#include "algorithms/reference/oracle.h"
+#include "algorithms/reference/perturbed_oracle.h"
+#include "sim/core/errors.h"
+
 namespace gaitbench::algorithms {
 
 void TrackerRegistry::add(TrackerInfo info) {
@@ -20,6 +24,39 @@ const TrackerInfo* TrackerRegistry::find(const std::string& name) const {
   return nullptr;
 }
 
-void register_builtin_trackers(TrackerRegistry& /*registry*/) {}
+const TrackerInfo& TrackerRegistry::info(const std::string& name) const {
+  if (const TrackerInfo* found = find(name)) return *found;
+  std::string known;
+  for (const TrackerInfo& t : trackers_) known += (known.empty() ? "" : ", ") + t.name;
+  throw sim::InputError("--tracker " + name + ": no such tracker (known: " +
+                        (known.empty() ? "none" : known) + "; see gaitbench list trackers)");
+}
+
+std::unique_ptr<Tracker> TrackerRegistry::create(const TrackerSpec& spec) const {
+  const TrackerInfo& tracker = info(spec.name);
+  TrackerParams params;
+  for (const TrackerParamInfo& p : tracker.params) params[p.name] = p.default_value;
+  for (const auto& [key, value] : spec.params) {
+    if (params.find(key) == params.end()) {
+      std::string names;
+      for (const TrackerParamInfo& p : tracker.params) {
+        names += (names.empty() ? "" : ", ") + p.name + " (" + p.unit + ")";
+      }
+      throw sim::InputError("--tracker " + spec.name + ": unknown parameter '" + key + "'; " +
+                            spec.name + " takes " + (names.empty() ? "no parameters" : names));
+    }
+    params[key] = value;
+  }
+  try {
+    return tracker.make(params);
+  } catch (const sim::ParamError& e) {
+    throw sim::InputError("--tracker " + spec.name + ": " + e.what());
+  }
+}
+
+void register_builtin_trackers(TrackerRegistry& registry) {
+  registry.add(oracle_info());
+  registry.add(perturbed_oracle_info());
+}
 
 }  // namespace gaitbench::algorithms

@@ -23,17 +23,25 @@ TEST(TrackerRegistryTest, FindsWhatWasAddedAndRefusesDuplicates) {
   TrackerRegistry registry;
   register_builtin_trackers(registry);
   const size_t builtins = registry.trackers().size();
-  registry.add({"null", "does nothing", false, {}, [] { return std::make_unique<NullTracker>(); }});
+  registry.add({"null", "does nothing", false, {}, [](const TrackerParams&) {
+                  return std::make_unique<NullTracker>();
+                }});
   ASSERT_NE(registry.find("null"), nullptr);
   EXPECT_EQ(registry.trackers().size(), builtins + 1);
   EXPECT_EQ(registry.find("absent"), nullptr);
-  EXPECT_THROW(
-      registry.add({"null", "again", false, {}, [] { return std::make_unique<NullTracker>(); }}),
-      std::invalid_argument);
-  EXPECT_THROW(
-      registry.add({"", "nameless", false, {}, [] { return std::make_unique<NullTracker>(); }}),
-      std::invalid_argument);
-  auto tracker = registry.find("null")->make();
+  EXPECT_THROW(registry.add({"null",
+                             "again",
+                             false,
+                             {},
+                             [](const TrackerParams&) { return std::make_unique<NullTracker>(); }}),
+               std::invalid_argument);
+  EXPECT_THROW(registry.add({"",
+                             "nameless",
+                             false,
+                             {},
+                             [](const TrackerParams&) { return std::make_unique<NullTracker>(); }}),
+               std::invalid_argument);
+  auto tracker = registry.find("null")->make({});
   FrameSet frames;
   frames.stamp = sim::Stamp::from_ns(5);
   EXPECT_EQ(tracker->process(frames).stamp.ns, 5);

@@ -1,0 +1,27 @@
+#include "algorithms/reference/oracle.h"
+
+#include <stdexcept>
+
+namespace gaitbench::algorithms {
+
+Estimate OracleTracker::process(const FrameSet& frames) {
+  if (frames.truth == nullptr) {
+    throw std::logic_error("oracle: no ground truth given (it runs only as a reference tracker)");
+  }
+  Estimate e;
+  e.stamp = frames.stamp;
+  for (int j = 0; j < kEstimateJointCount; ++j)
+    e.joints[j] = JointEstimate{frames.truth->p_RJ[j], 1.0};
+  e.angles_rad = frames.truth->angles_rad;
+  return e;
+}
+
+TrackerInfo oracle_info() {
+  return {"oracle",
+          "hands back the ground truth: every error is zero (tests the scorer)",
+          true,
+          {},
+          [](const TrackerParams&) { return std::make_unique<OracleTracker>(); }};
+}
+
+}  // namespace gaitbench::algorithms
