@@ -25,3 +25,4 @@ target_compile_definitions(rgb_camera_benchmark PRIVATE GAITBENCH_SOURCE_DIR="${
 gaitbench_add_benchmark(export_benchmark LIBS gaitbench_datasets)
 target_compile_definitions(export_benchmark PRIVATE GAITBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gaitbench_add_benchmark(motion_benchmark LIBS gaitbench_sim)
+gaitbench_add_benchmark(walking_gait_benchmark LIBS gaitbench_sim)

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/motion/gait_path.h"
+
 namespace gaitbench::sim {
 
 struct SubjectSpec {
@@ -48,6 +50,9 @@ struct MotionSpec {
   // the right hand, within about an arm's length.
   std::array<std::array<double, 2>, 3> reach_targets_m{
       {{-0.15, -0.25}, {-0.13, 0.0}, {-0.18, 0.15}}};
+  // The path walked overground, from the start along +x: a list of {straight_m} and
+  // {turn_deg, radius_m} segments (sim/motion/gait_path.h); empty = straight on.
+  std::vector<PathSegment> path;
 
   bool operator==(const MotionSpec&) const = default;  // field by field (tests, round trips)
 };
