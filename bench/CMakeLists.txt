@@ -8,9 +8,13 @@ target_link_libraries(gaitbench_bench
 target_compile_definitions(gaitbench_bench PRIVATE
   GAITBENCH_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gaitbench_set_warnings(gaitbench_bench)
+target_sources(gaitbench_bench PRIVATE cli/run_command.cc harness/run.cc harness/packet_queue.cc)
+target_link_libraries(gaitbench_bench PRIVATE Threads::Threads)
 
 add_executable(gaitbench cli/main.cc)
 target_link_libraries(gaitbench PRIVATE gaitbench_bench)
+# Plugins (--plugin) resolve the registry's symbols against the executable.
+set_target_properties(gaitbench PROPERTIES ENABLE_EXPORTS ON)
 gaitbench_set_warnings(gaitbench)
 
 if(GAITBENCH_BENCH)

@@ -11,6 +11,7 @@
 
 #include "algorithms/tracker_registry.h"
 #include "bench/cli/export_command.h"
+#include "bench/cli/run_command.h"
 #include "bench/cli/shipped_scenes.h"
 #include "datasets/dataset_info.h"
 #include "datasets/export/webdataset_export.h"
@@ -224,6 +225,8 @@ int dispatch(int argc, char** argv) {
 
   ExportArgs export_args;
   CLI::App* export_command = add_export_command(app, export_args);
+  RunArgs run_args;
+  CLI::App* run_command = add_run_command(app, run_args);
 
   try {
     app.parse(argc, argv);
@@ -242,6 +245,7 @@ int dispatch(int argc, char** argv) {
   if (list->parsed()) return run_list(list_what);
   if (info->parsed()) return run_info(info_dir, info_quick);
   if (export_command->parsed()) return run_export(export_args);
+  if (run_command->parsed()) return run_run(run_args);
   return 2;
 }
 

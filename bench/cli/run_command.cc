@@ -1,0 +1,80 @@
+#include "bench/cli/run_command.h"
+
+#include <cstdio>
+#include <iostream>
+
+#include "algorithms/plugin_loader.h"
+#include "algorithms/tracker_registry.h"
+#include "bench/cli/shipped_scenes.h"
+#include "bench/harness/run.h"
+#include "datasets/dataset_reader.h"
+#include "sim/core/errors.h"
+#include "sim/scene/scene_loader.h"
+
+namespace gaitbench::bench {
+
+CLI::App* add_run_command(CLI::App& app, RunArgs& args) {
+  CLI::App* run = app.add_subcommand(
+      "run", "simulate a scene (or read a dataset), run trackers on it, score them");
+  run->add_option("SCENE", args.scene, "scene file, or the name of a shipped scene");
+  run->add_option("--dataset", args.dataset, "run on this recorded dataset instead of simulating");
+  run->add_option(
+         "--tracker", args.trackers,
+         "tracker to run, NAME or NAME:KEY=VALUE,KEY=VALUE (repeatable; see gaitbench list "
+         "trackers)")
+      ->required();
+  run->add_option("--plugin", args.plugins, "shared library registering more trackers (repeatable)")
+      ->type_name("LIB.so");
+  run->add_option("--set", args.overrides, "override a scene key: KEY=VALUE (repeatable)")
+      ->type_name("KEY=VALUE");
+  run->add_option("--seed", args.seed, "run seed (replaces the scene's)");
+  run->add_option("--duration", args.duration_s, "seconds to simulate (replaces the scene's)");
+  run->add_option("--out", args.out, "results directory (default: runs/<scene>)");
+  run->add_flag("--no-noise", args.no_noise, "clean sensor signals");
+  run->add_flag("--quiet", args.quiet, "no summary lines");
+  return run;
+}
+
+int run_run(const RunArgs& args) {
+  if (args.scene.empty() == args.dataset.empty()) {
+    throw sim::InputError("run: give either SCENE or --dataset DIR");
+  }
+  algorithms::TrackerRegistry registry;
+  algorithms::register_builtin_trackers(registry);
+  for (const std::string& plugin : args.plugins) algorithms::load_plugin(plugin, registry);
+  std::vector<algorithms::TrackerSpec> specs;
+  for (const std::string& t : args.trackers) specs.push_back(algorithms::parse_tracker_spec(t));
+
+  RunOptions options;
+  options.noise = !args.no_noise;
+  options.duration_s = args.duration_s;
+  std::vector<TrackerRun> runs;
+  if (!args.dataset.empty()) {
+    if (!args.overrides.empty() || args.seed || args.duration_s || args.no_noise) {
+      throw sim::InputError(
+          "run --dataset: --set, --seed, --duration and --no-noise apply to simulation only");
+    }
+    const datasets::DatasetReader reader(args.dataset);
+    runs = run_dataset(reader, registry, specs, options);
+  } else {
+    const auto path = resolve_scene_argument(args.scene);
+    sim::Scene scene = sim::load_scene(path ? path->string() : args.scene, args.overrides);
+    if (args.seed) scene.seed = *args.seed;
+    runs = run_live(std::move(scene), registry, specs, options);
+  }
+  const std::filesystem::path out = args.out.empty()
+                                        ? std::filesystem::path("runs") / runs.front().truth.scene
+                                        : std::filesystem::path(args.out);
+  std::vector<std::string> dirs;
+  const std::vector<ScoreReport> reports = write_runs(out, runs, &dirs);
+  if (!args.quiet) {
+    for (size_t k = 0; k < reports.size(); ++k) {
+      std::cout << dirs[k] << (runs[k].reference ? " [reference]" : "") << ": "
+                << reports[k].brief() << "\n";
+    }
+    std::cout << "results in " << out.string() << "\n";
+  }
+  return 0;
+}
+
+}  // namespace gaitbench::bench

@@ -1,0 +1,32 @@
+#pragma once
+// `gaitbench run SCENE --tracker NAME [--tracker NAME]... [--out DIR] [--seed N] [--set K=V]...
+// [--plugin LIB.so]` and `gaitbench run --dataset DIR --tracker NAME ...` (CONTRACTS.md): the
+// command's options and its run, kept out of cli.cc.
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gaitbench::bench {
+
+struct RunArgs {
+  std::string scene;
+  std::string dataset;
+  std::vector<std::string> trackers;
+  std::vector<std::string> plugins;
+  std::vector<std::string> overrides;
+  std::optional<uint64_t> seed;
+  std::optional<double> duration_s;
+  std::string out;
+  bool no_noise = false;
+  bool quiet = false;
+};
+
+CLI::App* add_run_command(CLI::App& app, RunArgs& args);
+// Returns the exit code; errors are thrown as sim::InputError / sim::RuntimeFailure.
+int run_run(const RunArgs& args);
+
+// `--plugin` for any command: loads each library into `registry` (sim::InputError on failure).
+}  // namespace gaitbench::bench

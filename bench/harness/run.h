@@ -1,0 +1,62 @@
+#pragma once
+// `gaitbench run`: trackers on one sequence, simulated live (sim::Simulator, nothing written) or
+// read from a recorded dataset, each process() call timed. One FrameSet is built per frame of the
+// scored sensor (the first scene sensor meeting the trackers' first camera requirement), holding
+// every sensor frame due since the previous one; every tracker sees the identical FrameSets.
+//
+// Threads (the 2-core budget of DESIGN.md): the simulation (or the dataset decoding) runs on one
+// thread and the trackers on the calling thread, with a bounded queue of FrameSets between them.
+// Estimates depend only on the FrameSets, never on the timing; only latency does.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "algorithms/tracker_params.h"
+#include "algorithms/tracker_registry.h"
+#include "bench/metrics/score.h"
+#include "bench/metrics/sequence.h"
+#include "datasets/dataset_reader.h"
+#include "sim/scene/scene.h"
+
+namespace gaitbench::bench {
+
+struct RunOptions {
+  int strip_frames = 6;    // depth frames of the scored sensor kept for the report's strip
+  int queue_capacity = 4;  // FrameSets in flight between the simulation and the trackers
+  bool noise = true;       // live: false gives every sensor's clean signal
+  std::optional<double> duration_s;  // live: replaces the scene's duration
+};
+
+// Checks every tracker's required sensors against `sensors` (id, type), and returns the index of
+// the scored sensor. sim::InputError naming the tracker, what it needs and what the scene has.
+struct SensorEntry {
+  std::string id;
+  std::string type;
+};
+size_t choose_scored_sensor(
+    const std::vector<std::pair<std::string, const algorithms::Tracker*>>& trackers,
+    const std::vector<SensorEntry>& sensors);
+
+// Simulates `scene` and runs the trackers. `specs` name trackers in `registry`. Throws
+// sim::InputError for bad input (unknown tracker or parameter, missing sensors) and
+// sim::RuntimeFailure when a tracker throws (naming it and the frame).
+std::vector<TrackerRun> run_live(sim::Scene scene, const algorithms::TrackerRegistry& registry,
+                                 const std::vector<algorithms::TrackerSpec>& specs,
+                                 const RunOptions& options = {});
+
+// The same on a recorded dataset (depth cameras and scalar sensors; keypoint files are not read
+// back yet).
+std::vector<TrackerRun> run_dataset(const datasets::DatasetReader& reader,
+                                    const algorithms::TrackerRegistry& registry,
+                                    const std::vector<algorithms::TrackerSpec>& specs,
+                                    const RunOptions& options = {});
+
+// Scores every run and writes OUT/<tracker>/ (a results directory; the same tracker twice gets
+// <tracker>_2, ...), returning the reports in the order of `runs`.
+std::vector<ScoreReport> write_runs(const std::filesystem::path& out,
+                                    const std::vector<TrackerRun>& runs,
+                                    std::vector<std::string>* dirs = nullptr);
+
+}  // namespace gaitbench::bench
