@@ -24,6 +24,7 @@ add_subdirectory(sim)
 add_subdirectory(algorithms)
 add_subdirectory(datasets)
 add_subdirectory(bench)
+add_subdirectory(examples/plugin)
 
 if(GAITBENCH_TESTS)
   enable_testing()

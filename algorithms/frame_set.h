@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/estimate.h"
 #include "sim/core/camera.h"
 #include "sim/core/image.h"
 #include "sim/core/pose.h"
@@ -74,6 +75,8 @@ struct ReferenceTruth {
   std::array<Eigen::Vector3d, 23> p_RJ;                    // CONTRACTS.md joints, rollator frame, m
   std::array<bool, 23> visible{};                          // seen by the scored sensor
   std::vector<std::pair<std::string, double>> angles_rad;  // CONTRACTS.md angles by name
+  std::vector<EstimatedGaitEvent> events;  // true gait events after the previous FrameSet's stamp
+                                           // up to this one's
 };
 
 struct FrameSet {

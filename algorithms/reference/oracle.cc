@@ -13,6 +13,7 @@ Estimate OracleTracker::process(const FrameSet& frames) {
   for (int j = 0; j < kEstimateJointCount; ++j)
     e.joints[j] = JointEstimate{frames.truth->p_RJ[j], 1.0};
   e.angles_rad = frames.truth->angles_rad;
+  e.events = frames.truth->events;
   return e;
 }
 

@@ -42,6 +42,9 @@ Estimate PerturbedOracleTracker::process(const FrameSet& frames) {
   // Older frames than the answer are never needed again.
   history_.erase(history_.begin(), history_.begin() + latest);
   const ReferenceTruth& truth = history_.front().truth;
+  // A frame answered twice (no newer one old enough yet) reports its events once.
+  const bool first_answer = !history_.front().answered;
+  history_.front().answered = true;
 
   sim::RandomStream random(params_.seed, "perturbed_oracle", static_cast<uint64_t>(frames.frame));
   for (int j = 0; j < kEstimateJointCount; ++j) {
@@ -54,6 +57,7 @@ Estimate PerturbedOracleTracker::process(const FrameSet& frames) {
     e.joints[j] = JointEstimate{p, 1.0};
   }
   e.angles_rad = truth.angles_rad;
+  if (first_answer) e.events = truth.events;
   return e;
 }
 

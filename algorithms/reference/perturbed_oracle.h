@@ -6,7 +6,7 @@
 //   dropout  each joint is left empty with this probability (detection rate ~ 1 - dropout);
 //   sigma_m  independent Gaussian noise per axis (Euclidean error: Maxwell, mean sigma sqrt(8/pi));
 //   bias_m   added to x of every joint.
-// Angles are the (delayed) truth, untouched. Draws come from sim::RandomStream keyed by (seed,
+// Angles and gait events are those of the (delayed) truth, untouched. Draws come from sim::RandomStream keyed by (seed,
 // "perturbed_oracle", frame index), so the estimates are the same on any thread.
 
 #include <cstdint>
@@ -37,6 +37,7 @@ class PerturbedOracleTracker final : public Tracker {
   struct Past {
     sim::Stamp stamp;
     ReferenceTruth truth;
+    bool answered = false;
   };
   const PerturbedOracleParams params_;
   std::vector<Past> history_;  // frames newer than the one delay_s back, oldest first

@@ -70,6 +70,20 @@ void fill_reference_truth(const TruthFrame& frame, ReferenceTruth& out) {
   }
 }
 
+// The true events in (after, upto], for the reference trackers; `next` walks the sorted events.
+void fill_reference_events(const std::vector<sim::GaitEvent>& events, size_t& next, sim::Stamp upto,
+                           ReferenceTruth& out) {
+  out.events.clear();
+  while (next < events.size() && sim::Stamp::from_seconds(events[next].t_s) <= upto) {
+    const sim::GaitEvent& e = events[next++];
+    out.events.push_back({e.side,
+                          e.kind == sim::GaitEventKind::kHeelStrike
+                              ? algorithms::EstimatedGaitEvent::Kind::kHeelStrike
+                              : algorithms::EstimatedGaitEvent::Kind::kToeOff,
+                          sim::Stamp::from_seconds(e.t_s)});
+  }
+}
+
 // The simulated sequence, on the producer thread (the Simulator and its renderer live there).
 void produce_live(const sim::Scene& scene, const RunOptions& options, const std::string& scored_id,
                   PacketQueue& queue, SourceOutput& out) {
@@ -120,6 +134,11 @@ void produce_live(const sim::Scene& scene, const RunOptions& options, const std:
     return a.sensor < b.sensor;
   });
   out.truth.frames.reserve(static_cast<size_t>(scored_count));
+  out.truth.events = simulator.gait_events();
+  out.truth.strides = simulator.strides(out.truth.events);
+  std::sort(out.truth.events.begin(), out.truth.events.end(),
+            [](const sim::GaitEvent& a, const sim::GaitEvent& b) { return a.t_s < b.t_s; });
+  size_t next_event = 0;
 
   // The latest frame of each depth camera, and what came since the last FrameSet.
   std::vector<sim::DepthFrame> latest(depths.size());
@@ -179,6 +198,7 @@ void produce_live(const sim::Scene& scene, const RunOptions& options, const std:
     pending_ir.clear();
     pending_odometry.clear();
     fill_reference_truth(truth, packet.truth);
+    fill_reference_events(out.truth.events, next_event, t, packet.truth);
     queue.push(slot);
     return true;
   };
@@ -235,14 +255,16 @@ void produce_live(const sim::Scene& scene, const RunOptions& options, const std:
       }
     }
   }
-  out.truth.events = simulator.gait_events();
-  out.truth.strides = simulator.strides(out.truth.events);
 }
 
 // A recorded dataset, on the producer thread: depth cameras and scalar sensors.
 void produce_dataset(const datasets::DatasetReader& reader, const RunOptions& options,
                      const std::string& scored_id, PacketQueue& queue, SourceOutput& out) {
   out.truth = truth_from_dataset(reader, scored_id);
+  std::vector<sim::GaitEvent> sorted_events = out.truth.events;
+  std::sort(sorted_events.begin(), sorted_events.end(),
+            [](const sim::GaitEvent& a, const sim::GaitEvent& b) { return a.t_s < b.t_s; });
+  size_t next_event = 0;
   const auto& sensors = reader.sensors();
   const bool any_world_mount =
       std::any_of(sensors.begin(), sensors.end(), [](const auto& s) { return !s.on_rollator; });
@@ -348,6 +370,7 @@ void produce_dataset(const datasets::DatasetReader& reader, const RunOptions& op
     pending_ir.clear();
     pending_odometry.clear();
     fill_reference_truth(truth, packet.truth);
+    fill_reference_events(sorted_events, next_event, record.t, packet.truth);
     queue.push(slot);
   }
 }
