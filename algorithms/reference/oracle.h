@@ -1,7 +1,7 @@
 #pragma once
 // The reference tracker `oracle`: hands back the ground truth the harness gives reference trackers
-// (FrameSet::truth), every joint, angle and gait event, so every error the scorer reports must be zero. It
-// exists to test the scorer and the harness, not to track anything.
+// (FrameSet::truth), every joint, angle and gait event, so every error the scorer reports must be
+// zero. It exists to test the scorer and the harness, not to track anything.
 
 #include "algorithms/tracker_registry.h"
 

@@ -6,8 +6,9 @@
 //   dropout  each joint is left empty with this probability (detection rate ~ 1 - dropout);
 //   sigma_m  independent Gaussian noise per axis (Euclidean error: Maxwell, mean sigma sqrt(8/pi));
 //   bias_m   added to x of every joint.
-// Angles and gait events are those of the (delayed) truth, untouched. Draws come from sim::RandomStream keyed by (seed,
-// "perturbed_oracle", frame index), so the estimates are the same on any thread.
+// Angles and gait events are those of the (delayed) truth, untouched. Draws come from
+// sim::RandomStream keyed by (seed, "perturbed_oracle", frame index), so the estimates are the same
+// on any thread.
 
 #include <cstdint>
 #include <vector>

@@ -17,9 +17,7 @@ class DepthCentroidTracker final : public Tracker {
  public:
   explicit DepthCentroidTracker(double max_range_m) : max_range_m_(max_range_m) {}
   std::string name() const override { return "depth_centroid"; }
-  std::vector<SensorRequirement> required_sensors() const override {
-    return {{"depth_camera", 1}};
-  }
+  std::vector<SensorRequirement> required_sensors() const override { return {{"depth_camera", 1}}; }
   void reset() override {}
   Estimate process(const FrameSet& frames) override {
     Estimate e;

@@ -1,1 +1,2 @@
-gaitbench_add_test(algorithms_test SOURCES tracker_registry_test.cc LIBS gaitbench_algorithms)
+gaitbench_add_test(algorithms_test SOURCES tracker_registry_test.cc reference_trackers_test.cc
+  LIBS gaitbench_algorithms)
