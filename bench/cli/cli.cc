@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/plugin_loader.h"
 #include "algorithms/tracker_registry.h"
 #include "bench/cli/export_command.h"
 #include "bench/cli/run_command.h"
@@ -132,7 +133,7 @@ int run_scene(const SceneArgs& args) {
   return 0;
 }
 
-int run_list(const std::string& what) {
+int run_list(const std::string& what, const std::vector<std::string>& plugins) {
   if (what == "sensors") {
     for (const sim::SensorTypeInfo& info : sim::sensor_types()) {
       std::printf("%-15s %s%s\n", std::string(info.type).c_str(),
@@ -142,6 +143,7 @@ int run_list(const std::string& what) {
   } else if (what == "trackers") {
     algorithms::TrackerRegistry registry;
     algorithms::register_builtin_trackers(registry);
+    for (const std::string& plugin : plugins) algorithms::load_plugin(plugin, registry);
     if (registry.trackers().empty()) std::printf("no trackers are built into this version yet\n");
     for (const algorithms::TrackerInfo& info : registry.trackers()) {
       std::printf("%-20s %s%s\n", info.name.c_str(), info.description.c_str(),
@@ -222,6 +224,8 @@ int dispatch(int argc, char** argv) {
   list->add_option("WHAT", list_what, "trackers | sensors | patterns | scenes")
       ->required()
       ->check(CLI::IsMember({"trackers", "sensors", "patterns", "scenes"}));
+  std::vector<std::string> list_plugins;
+  list->add_option("--plugin", list_plugins, "trackers: also those of this library (repeatable)");
 
   ExportArgs export_args;
   CLI::App* export_command = add_export_command(app, export_args);
@@ -242,7 +246,7 @@ int dispatch(int argc, char** argv) {
   }
   if (generate->parsed()) return run_generate(gen);
   if (scene->parsed()) return run_scene(scene_args);
-  if (list->parsed()) return run_list(list_what);
+  if (list->parsed()) return run_list(list_what, list_plugins);
   if (info->parsed()) return run_info(info_dir, info_quick);
   if (export_command->parsed()) return run_export(export_args);
   if (run_command->parsed()) return run_run(run_args);

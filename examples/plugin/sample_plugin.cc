@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 #include "algorithms/tracker_registry.h"
 
@@ -15,11 +16,15 @@ using namespace gaitbench::algorithms;
 
 class DepthCentroidTracker final : public Tracker {
  public:
-  explicit DepthCentroidTracker(double max_range_m) : max_range_m_(max_range_m) {}
+  DepthCentroidTracker(double max_range_m, double fail_at_frame)
+      : max_range_m_(max_range_m), fail_at_frame_(fail_at_frame) {}
   std::string name() const override { return "depth_centroid"; }
   std::vector<SensorRequirement> required_sensors() const override { return {{"depth_camera", 1}}; }
   void reset() override {}
   Estimate process(const FrameSet& frames) override {
+    if (fail_at_frame_ >= 0 && static_cast<double>(frames.frame) >= fail_at_frame_) {
+      throw std::runtime_error("asked to fail (fail_at_frame)");
+    }
     Estimate e;
     e.stamp = frames.stamp;
     if (frames.depth.empty() || frames.depth.front().depth_mm == nullptr) return e;
@@ -45,6 +50,7 @@ class DepthCentroidTracker final : public Tracker {
 
  private:
   double max_range_m_;
+  double fail_at_frame_;
 };
 
 }  // namespace
@@ -53,9 +59,12 @@ extern "C" void gaitbench_register_trackers(TrackerRegistry& registry) {
   registry.add({"depth_centroid",
                 "sample plugin: the centroid of the near depth pixels as the pelvis",
                 false,
-                {{"max_range_m", "2.5", "m", "pixels farther than this are ignored"}},
+                {{"max_range_m", "2.5", "m", "pixels farther than this are ignored"},
+                 {"fail_at_frame", "-1", "frame",
+                  "throw from process() at this frame (shows how a failing tracker is reported)"}},
                 [](const TrackerParams& p) {
                   return std::make_unique<DepthCentroidTracker>(
-                      param_double(p, "depth_centroid", "max_range_m"));
+                      param_double(p, "depth_centroid", "max_range_m"),
+                      param_double(p, "depth_centroid", "fail_at_frame"));
                 }});
 }

@@ -1,0 +1,263 @@
+// `gaitbench run` through the real program: the reference trackers' figures in closed form,
+// identical frames for several trackers, --dataset, required sensors, plugins and failures.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../../datasets/same_files.h"
+#include "../../datasets/test_dir.h"
+
+namespace gaitbench::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using gaitbench::testing::slurp;
+using gaitbench::testing::TestDir;
+using nlohmann::json;
+
+struct Result {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+Result run(const TestDir& dir, const std::string& args) {
+  const std::string command = std::string(GAITBENCH_BINARY) + " " + args + " >" +
+                              (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
+  const int status = std::system(command.c_str());
+  Result r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(dir / "stdout");
+  r.err = slurp(dir / "stderr");
+  return r;
+}
+
+int lines(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+json results(const fs::path& dir) { return json::parse(slurp(dir / "results.json")); }
+
+// Every error figure in results.json is zero (or null: nothing to score), every share is one.
+void expect_perfect(const json& j, const std::string& path = "") {
+  static const std::vector<std::string> kErrors = {
+      "mean_mm",        "std_mm",      "rmse_mm",        "median_mm",
+      "p95_mm",         "max_mm",      "mpjpe_mm",       "pa_mpjpe_mm",
+      "mae_deg",        "rmse_deg",    "bias_deg",       "max_mae_deg",
+      "min_mae_deg",    "rom_mae_deg", "max_signed_deg", "min_signed_deg",
+      "rom_signed_deg", "mae",         "bias",           "mae_ms",
+      "bias_ms",        "sd",          "loa_low",        "loa_high"};
+  static const std::vector<std::string> kShares = {"detection_rate", "recall", "precision", "50mm",
+                                                   "100mm"};
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (!j.is_object()) break;
+    const std::string key = it.key();
+    if (key == "latency_ms" || key == "budget_ms") continue;
+    const std::string where = path.empty() ? key : path + "." + key;
+    const json& v = it.value();
+    if (v.is_object()) {
+      expect_perfect(v, where);
+    } else if (v.is_number()) {
+      if (std::find(kErrors.begin(), kErrors.end(), key) != kErrors.end()) {
+        EXPECT_NEAR(v.get<double>(), 0.0, 1e-6) << where;
+      } else if (std::find(kShares.begin(), kShares.end(), key) != kShares.end()) {
+        EXPECT_NEAR(v.get<double>(), 1.0, 1e-12) << where;
+      }
+    }
+  }
+}
+
+// truth.csv of a results directory: per frame, t and the visible joints' positions.
+struct TruthTable {
+  std::vector<double> t;
+  std::vector<std::map<std::string, Eigen::Vector3d>> visible;  // joint -> p_RJ
+};
+
+TruthTable read_truth(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string cell; std::getline(hs, cell, ',');) header.push_back(cell);
+  TruthTable table;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    for (std::string cell; std::getline(ls, cell, ',');) cells.push_back(cell);
+    std::map<std::string, std::string> row;
+    for (size_t c = 0; c < header.size() && c < cells.size(); ++c) row[header[c]] = cells[c];
+    table.t.push_back(std::stod(row.at("t_s")));
+    std::map<std::string, Eigen::Vector3d> joints;
+    for (const auto& [name, value] : row) {
+      if (name.size() < 5 || name.substr(name.size() - 4) != "_vis" || value != "1") continue;
+      const std::string joint = name.substr(0, name.size() - 4);
+      joints[joint] =
+          Eigen::Vector3d(std::stod(row.at(joint + "_x")), std::stod(row.at(joint + "_y")),
+                          std::stod(row.at(joint + "_z")));
+    }
+    table.visible.push_back(joints);
+  }
+  return table;
+}
+
+TEST(RunCommandTest, OracleScoresZeroOnEveryMetricAndTwoOraclesSeeTheSameFrames) {
+  TestDir dir;
+  const Result r = run(dir,
+                       "run rollator_kinect_feet --duration 3 --tracker oracle --tracker oracle "
+                       "--out " +
+                           (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("oracle [reference]"), std::string::npos) << r.out;
+  const json j = results(dir / "out/oracle");
+  EXPECT_GT(j["frames"]["total"].get<int>(), 80);  // 3 s at 30 Hz, less dropped frames
+  EXPECT_EQ(j["frames"]["estimated"], j["frames"]["total"]);
+  EXPECT_FALSE(j["joints"].empty());
+  EXPECT_FALSE(j["angles"].empty());
+  expect_perfect(j);
+  EXPECT_EQ(j["latency_ms"]["n"], j["frames"]["total"]);
+  EXPECT_NEAR(j["budget_ms"].get<double>(), 1000.0 / 90.0, 1e-9);
+  // Two trackers in one run see the identical frames: two oracles say exactly the same.
+  EXPECT_EQ(slurp(dir / "out/oracle/estimates.csv"), slurp(dir / "out/oracle_2/estimates.csv"));
+  EXPECT_EQ(slurp(dir / "out/oracle/truth.csv"), slurp(dir / "out/oracle_2/truth.csv"));
+}
+
+TEST(RunCommandTest, PerturbedOracleGivesTheClosedFormFigures) {
+  TestDir dir;
+  const fs::path out = dir / "out";
+  const Result r =
+      run(dir,
+          "run rollator_kinect_feet --tracker oracle --tracker perturbed_oracle:sigma_m=0.02 "
+          "--tracker perturbed_oracle:dropout=0.3 --tracker perturbed_oracle:delay_s=0.1 "
+          "--out " +
+              out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Noise: the Euclidean error of three N(0, sigma) axes is Maxwell, mean sigma sqrt(8/pi).
+  const json noisy = results(out / "perturbed_oracle");
+  const double expected = 20.0 * std::sqrt(8.0 / std::numbers::pi);
+  EXPECT_NEAR(noisy["mpjpe_mm"].get<double>(), expected, 0.03 * expected);
+  EXPECT_NEAR(noisy["frames"]["detection_rate"].get<double>(), 1.0, 1e-12);
+  // Dropout: that share of the visible joints left empty, no error on the rest.
+  const json dropped = results(out / "perturbed_oracle_2");
+  EXPECT_NEAR(dropped["frames"]["detection_rate"].get<double>(), 0.7, 0.03);
+  EXPECT_NEAR(dropped["mpjpe_mm"].get<double>(), 0.0, 1e-6);
+  // Delay: the error is how far each visible joint moved (in the rollator frame) in 0.1 s,
+  // computed here from the true trajectories.
+  const TruthTable truth = read_truth(out / "oracle/truth.csv");
+  double sum = 0;
+  int n = 0;
+  for (size_t i = 0; i < truth.t.size(); ++i) {
+    int back = -1;
+    for (size_t k = 0; k < i; ++k) {
+      if (truth.t[k] <= truth.t[i] - 0.1 + 1e-9) back = static_cast<int>(k);
+    }
+    if (back < 0) continue;
+    for (const auto& [joint, p] : truth.visible[i]) {
+      // The delayed estimate is the truth of frame `back` (every joint, visible then or not).
+      const TruthTable& tt = truth;
+      (void)tt;
+      auto it = truth.visible[static_cast<size_t>(back)].find(joint);
+      if (it == truth.visible[static_cast<size_t>(back)].end()) continue;  // not in truth.csv view
+      sum += (p - it->second).norm() * 1000.0;
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 100);
+  const json delayed = results(out / "perturbed_oracle_3");
+  const double moved_mm = sum / n;
+  EXPECT_GT(moved_mm, 5.0);  // the feet swing: a tenth of a second is centimetres
+  EXPECT_NEAR(delayed["mpjpe_mm"].get<double>(), moved_mm, 0.05 * moved_mm);
+}
+
+TEST(RunCommandTest, DatasetRunGivesTheSameOracleFigures) {
+  TestDir dir;
+  Result r = run(
+      dir, "generate rollator_kinect_feet --duration 2 --quiet --out " + (dir / "data").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run(dir, "run --dataset " + (dir / "data").string() + " --tracker oracle --out " +
+                   (dir / "from_data").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run(dir, "run rollator_kinect_feet --duration 2 --tracker oracle --out " +
+                   (dir / "live").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json recorded = results(dir / "from_data/oracle");
+  const json live = results(dir / "live/oracle");
+  expect_perfect(recorded);
+  EXPECT_EQ(recorded["frames"], live["frames"]);
+  ASSERT_EQ(recorded["joints"].size(), live["joints"].size());
+  for (auto it = live["joints"].begin(); it != live["joints"].end(); ++it) {
+    EXPECT_EQ(recorded["joints"][it.key()]["n"], it.value()["n"]) << it.key();
+  }
+}
+
+TEST(RunCommandTest, MissingSensorsUnknownParametersAndTrackersAreRefused) {
+  TestDir dir;
+  Result r = run(dir, "run treadmill_webcams_bb --duration 1 --plugin " +
+                          std::string(GAITBENCH_SAMPLE_PLUGIN) +
+                          " --tracker depth_centroid --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("depth_centroid: needs 1 depth_camera"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  r = run(dir, "run rollator_kinect_feet --tracker perturbed_oracle:sigma=1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("sigma_m (m)"), std::string::npos) << r.err;
+  r = run(dir, "run rollator_kinect_feet --tracker nonesuch");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("oracle, perturbed_oracle"), std::string::npos) << r.err;
+}
+
+TEST(RunCommandTest, PluginTrackersRunAndAreListed) {
+  TestDir dir;
+  const std::string plugin = GAITBENCH_SAMPLE_PLUGIN;
+  Result r = run(dir, "list trackers --plugin " + plugin);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("depth_centroid"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("max_range_m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[reference]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("sigma_m"), std::string::npos) << r.out;
+  r = run(dir, "run rollator_kinect_feet --duration 1 --plugin " + plugin +
+                   " --tracker depth_centroid:max_range_m=2 --tracker oracle --out " +
+                   (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = results(dir / "out/depth_centroid");
+  EXPECT_EQ(j["reference"], false);
+  EXPECT_GT(j["frames"]["estimated"].get<int>(), 0);
+}
+
+TEST(RunCommandTest, BadPluginsAreExitTwoAndAThrowingTrackerExitOne) {
+  TestDir dir;
+  Result r = run(dir, "run rollator_kinect_feet --plugin " + (dir / "absent.so").string() +
+                          " --tracker oracle");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("absent.so"), std::string::npos) << r.err;
+  r = run(dir, "run rollator_kinect_feet --plugin " + std::string(GAITBENCH_NO_ENTRY_PLUGIN) +
+                   " --tracker oracle");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("gaitbench_register_trackers"), std::string::npos) << r.err;
+  r = run(dir, "run rollator_kinect_feet --duration 1 --plugin " +
+                   std::string(GAITBENCH_SAMPLE_PLUGIN) +
+                   " --tracker depth_centroid:fail_at_frame=5 --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("tracker depth_centroid threw at frame"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("asked to fail"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+}  // namespace
+}  // namespace gaitbench::bench
