@@ -69,8 +69,7 @@ int run_run(const RunArgs& args) {
   const std::vector<ScoreReport> reports = write_runs(out, runs, &dirs);
   if (!args.quiet) {
     for (size_t k = 0; k < reports.size(); ++k) {
-      std::cout << dirs[k] << (runs[k].reference ? " [reference]" : "") << ": "
-                << reports[k].brief() << "\n";
+      std::cout << reports[k].brief() << " -> " << (out / dirs[k]).string() << "\n";
     }
     std::cout << "results in " << out.string() << "\n";
   }

@@ -474,6 +474,11 @@ std::vector<TrackerRun> run_pipeline(Prepared& prepared, const Producer& produce
   if (!failure.empty()) throw sim::RuntimeFailure(failure);
   if (producer_error) std::rethrow_exception(producer_error);
 
+  // Events after the last frame could be reported by no tracker: they are not scored.
+  if (!source.truth.frames.empty()) {
+    const double last_s = source.truth.frames.back().stamp.seconds();
+    std::erase_if(source.truth.events, [&](const sim::GaitEvent& e) { return e.t_s > last_s; });
+  }
   source.truth.scene = head.scene;
   source.truth.seed = head.seed;
   source.truth.sensor_id = head.sensor_id;

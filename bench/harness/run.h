@@ -7,6 +7,9 @@
 // Threads (the 2-core budget of DESIGN.md): the simulation (or the dataset decoding) runs on one
 // thread and the trackers on the calling thread, with a bounded queue of FrameSets between them.
 // Estimates depend only on the FrameSets, never on the timing; only latency does.
+//
+// The truth scored is that at the scored frames; true gait events after the last frame (which no
+// tracker could have reported) are left out.
 
 #include <filesystem>
 #include <optional>

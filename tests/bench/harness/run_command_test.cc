@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -81,7 +82,8 @@ void expect_perfect(const json& j, const std::string& path = "") {
 // truth.csv of a results directory: per frame, t and the visible joints' positions.
 struct TruthTable {
   std::vector<double> t;
-  std::vector<std::map<std::string, Eigen::Vector3d>> visible;  // joint -> p_RJ
+  std::vector<std::map<std::string, Eigen::Vector3d>> joints;  // joint -> p_RJ
+  std::vector<std::map<std::string, bool>> visible;
 };
 
 TruthTable read_truth(const fs::path& file) {
@@ -100,14 +102,17 @@ TruthTable read_truth(const fs::path& file) {
     for (size_t c = 0; c < header.size() && c < cells.size(); ++c) row[header[c]] = cells[c];
     table.t.push_back(std::stod(row.at("t_s")));
     std::map<std::string, Eigen::Vector3d> joints;
+    std::map<std::string, bool> visible;
     for (const auto& [name, value] : row) {
-      if (name.size() < 5 || name.substr(name.size() - 4) != "_vis" || value != "1") continue;
+      if (name.size() < 5 || name.substr(name.size() - 4) != "_vis") continue;
       const std::string joint = name.substr(0, name.size() - 4);
       joints[joint] =
           Eigen::Vector3d(std::stod(row.at(joint + "_x")), std::stod(row.at(joint + "_y")),
                           std::stod(row.at(joint + "_z")));
+      visible[joint] = value == "1";
     }
-    table.visible.push_back(joints);
+    table.joints.push_back(joints);
+    table.visible.push_back(visible);
   }
   return table;
 }
@@ -119,7 +124,7 @@ TEST(RunCommandTest, OracleScoresZeroOnEveryMetricAndTwoOraclesSeeTheSameFrames)
                        "--out " +
                            (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("oracle [reference]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[reference] oracle on rollator_kinect_feet"), std::string::npos) << r.out;
   const json j = results(dir / "out/oracle");
   EXPECT_GT(j["frames"]["total"].get<int>(), 80);  // 3 s at 30 Hz, less dropped frames
   EXPECT_EQ(j["frames"]["estimated"], j["frames"]["total"]);
@@ -163,13 +168,10 @@ TEST(RunCommandTest, PerturbedOracleGivesTheClosedFormFigures) {
       if (truth.t[k] <= truth.t[i] - 0.1 + 1e-9) back = static_cast<int>(k);
     }
     if (back < 0) continue;
-    for (const auto& [joint, p] : truth.visible[i]) {
-      // The delayed estimate is the truth of frame `back` (every joint, visible then or not).
-      const TruthTable& tt = truth;
-      (void)tt;
-      auto it = truth.visible[static_cast<size_t>(back)].find(joint);
-      if (it == truth.visible[static_cast<size_t>(back)].end()) continue;  // not in truth.csv view
-      sum += (p - it->second).norm() * 1000.0;
+    for (const auto& [joint, p] : truth.joints[i]) {
+      if (!truth.visible[i].at(joint)) continue;
+      // The delayed estimate is the truth of frame `back`, every joint, visible then or not.
+      sum += (p - truth.joints[static_cast<size_t>(back)].at(joint)).norm() * 1000.0;
       ++n;
     }
   }
