@@ -11,6 +11,9 @@ gaitbench_set_warnings(gaitbench_bench)
 # harness/: gaitbench run (issue 6).
 target_sources(gaitbench_bench PRIVATE cli/run_command.cc harness/run.cc harness/packet_queue.cc)
 target_link_libraries(gaitbench_bench PRIVATE Threads::Threads)
+# The report: report.html and its SVG plots (harness/report.h).
+target_sources(gaitbench_bench PRIVATE harness/report.cc harness/report_data.cc
+  harness/report_strip.cc harness/svg_plot.cc cli/report_command.cc)
 # metrics/: pure scoring, results.json, estimates CSV, results directories (issue 6); cli/ score
 # and compare commands.
 target_sources(gaitbench_bench PRIVATE

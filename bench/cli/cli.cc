@@ -13,6 +13,7 @@
 #include "algorithms/tracker_registry.h"
 #include "bench/cli/export_command.h"
 #include "bench/cli/run_command.h"
+#include "bench/cli/report_command.h"
 #include "bench/cli/shipped_scenes.h"
 #include "datasets/dataset_info.h"
 #include "datasets/export/webdataset_export.h"
@@ -231,6 +232,8 @@ int dispatch(int argc, char** argv) {
   CLI::App* export_command = add_export_command(app, export_args);
   RunArgs run_args;
   CLI::App* run_command = add_run_command(app, run_args);
+  ReportArgs report_args;
+  CLI::App* report_command = add_report_command(app, report_args);
 
   try {
     app.parse(argc, argv);
@@ -250,6 +253,7 @@ int dispatch(int argc, char** argv) {
   if (info->parsed()) return run_info(info_dir, info_quick);
   if (export_command->parsed()) return run_export(export_args);
   if (run_command->parsed()) return run_run(run_args);
+  if (report_command->parsed()) return run_report(report_args);
   return 2;
 }
 

@@ -6,7 +6,9 @@
 #include "algorithms/plugin_loader.h"
 #include "algorithms/tracker_registry.h"
 #include "bench/cli/shipped_scenes.h"
+#include "bench/harness/report.h"
 #include "bench/harness/run.h"
+#include "bench/metrics/results_json.h"
 #include "datasets/dataset_reader.h"
 #include "sim/core/errors.h"
 #include "sim/scene/scene_loader.h"
@@ -67,11 +69,18 @@ int run_run(const RunArgs& args) {
                                         : std::filesystem::path(args.out);
   std::vector<std::string> dirs;
   const std::vector<ScoreReport> reports = write_runs(out, runs, &dirs);
+  std::vector<ReportEntry> entries;
+  for (size_t k = 0; k < runs.size(); ++k) {
+    entries.push_back({runs[k], results_to_json(reports[k])});
+  }
+  ReportOptions report_options;
+  report_options.title = "gaitbench run: " + runs.front().truth.scene;
+  write_report(out / "report.html", entries, report_options);
   if (!args.quiet) {
     for (size_t k = 0; k < reports.size(); ++k) {
       std::cout << reports[k].brief() << " -> " << (out / dirs[k]).string() << "\n";
     }
-    std::cout << "results in " << out.string() << "\n";
+    std::cout << "report: " << (out / "report.html").string() << "\n";
   }
   return 0;
 }

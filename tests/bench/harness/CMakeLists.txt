@@ -4,3 +4,7 @@ add_dependencies(bench_harness_test gaitbench gaitbench_sample_plugin gaitbench_
 target_compile_definitions(bench_harness_test PRIVATE
   GAITBENCH_SAMPLE_PLUGIN="$<TARGET_FILE:gaitbench_sample_plugin>"
   GAITBENCH_NO_ENTRY_PLUGIN="$<TARGET_FILE:gaitbench_no_entry_plugin>")
+gaitbench_add_test(bench_report_test
+  SOURCES svg_plot_test.cc report_test.cc report_cli_test.cc report_fixture.cc
+  LIBS gaitbench_bench)
+add_dependencies(bench_report_test gaitbench)

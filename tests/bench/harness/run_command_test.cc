@@ -136,6 +136,10 @@ TEST(RunCommandTest, OracleScoresZeroOnEveryMetricAndTwoOraclesSeeTheSameFrames)
   // Two trackers in one run see the identical frames: two oracles say exactly the same.
   EXPECT_EQ(slurp(dir / "out/oracle/estimates.csv"), slurp(dir / "out/oracle_2/estimates.csv"));
   EXPECT_EQ(slurp(dir / "out/oracle/truth.csv"), slurp(dir / "out/oracle_2/truth.csv"));
+  // The report of the run, one page for both.
+  const std::string html = slurp(dir / "out/report.html");
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  EXPECT_NE(r.out.find((dir / "out/report.html").string()), std::string::npos) << r.out;
 }
 
 TEST(RunCommandTest, PerturbedOracleGivesTheClosedFormFigures) {
