@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "algorithms/tracker_registry.h"
+#include "bench/cli/compare_command.h"
 #include "bench/cli/export_command.h"
+#include "bench/cli/score_command.h"
 #include "bench/cli/shipped_scenes.h"
 #include "datasets/dataset_info.h"
 #include "datasets/export/webdataset_export.h"
@@ -224,6 +226,10 @@ int dispatch(int argc, char** argv) {
 
   ExportArgs export_args;
   CLI::App* export_command = add_export_command(app, export_args);
+  ScoreArgs score_args;
+  CLI::App* score_command = add_score_command(app, score_args);
+  CompareArgs compare_args;
+  CLI::App* compare_command = add_compare_command(app, compare_args);
 
   try {
     app.parse(argc, argv);
@@ -242,6 +248,8 @@ int dispatch(int argc, char** argv) {
   if (list->parsed()) return run_list(list_what);
   if (info->parsed()) return run_info(info_dir, info_quick);
   if (export_command->parsed()) return run_export(export_args);
+  if (score_command->parsed()) return run_score(score_args);
+  if (compare_command->parsed()) return run_compare(compare_args);
   return 2;
 }
 

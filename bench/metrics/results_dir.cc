@@ -122,7 +122,8 @@ void write_results_dir(const fs::path& dir, const TrackerRun& run, const ScoreRe
     datasets::CsvFile csv(dir / kTruth, header);
     for (const TruthFrame& f : truth.frames) {
       csv.integer(f.frame).text(f.stamp.str());
-      for (const Eigen::Vector3d& p : f.p_RJ) csv.number(p.x(), 6).number(p.y(), 6).number(p.z(), 6);
+      for (const Eigen::Vector3d& p : f.p_RJ)
+        csv.number(p.x(), 6).number(p.y(), 6).number(p.z(), 6);
       for (bool v : f.visible) csv.integer(v ? 1 : 0);
       for (double a : f.angles_rad) csv.number(sim::rad_to_deg(a), 6);
       csv.end_row();
