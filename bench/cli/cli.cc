@@ -11,9 +11,11 @@
 
 #include "algorithms/plugin_loader.h"
 #include "algorithms/tracker_registry.h"
+#include "bench/cli/compare_command.h"
 #include "bench/cli/export_command.h"
 #include "bench/cli/run_command.h"
 #include "bench/cli/report_command.h"
+#include "bench/cli/score_command.h"
 #include "bench/cli/shipped_scenes.h"
 #include "datasets/dataset_info.h"
 #include "datasets/export/webdataset_export.h"
@@ -234,6 +236,10 @@ int dispatch(int argc, char** argv) {
   CLI::App* run_command = add_run_command(app, run_args);
   ReportArgs report_args;
   CLI::App* report_command = add_report_command(app, report_args);
+  ScoreArgs score_args;
+  CLI::App* score_command = add_score_command(app, score_args);
+  CompareArgs compare_args;
+  CLI::App* compare_command = add_compare_command(app, compare_args);
 
   try {
     app.parse(argc, argv);
@@ -254,6 +260,8 @@ int dispatch(int argc, char** argv) {
   if (export_command->parsed()) return run_export(export_args);
   if (run_command->parsed()) return run_run(run_args);
   if (report_command->parsed()) return run_report(report_args);
+  if (score_command->parsed()) return run_score(score_args);
+  if (compare_command->parsed()) return run_compare(compare_args);
   return 2;
 }
 
