@@ -1,0 +1,28 @@
+#pragma once
+// The canonical sequences of each registered tracker for the regression gates: short runs of the
+// tracker's own scene, with fixed parameters, whose figures are kept in
+// bench/baselines/<tracker>.json. A new tracker adds its entries here (the gate fails for a tracker
+// without any).
+
+#include <string>
+#include <vector>
+
+namespace gaitbench::regression {
+
+struct CanonicalRun {
+  std::string tracker;    // registered name
+  std::string key;        // the run's name inside the baseline file
+  std::string scene;      // shipped scene
+  double duration_s = 3;  // s simulated
+  std::string spec;       // --tracker argument
+};
+
+inline std::vector<CanonicalRun> canonical_runs() {
+  return {
+      {"oracle", "rollator_kinect_feet_3s", "rollator_kinect_feet", 3.0, "oracle"},
+      {"perturbed_oracle", "rollator_kinect_feet_3s", "rollator_kinect_feet", 3.0,
+       "perturbed_oracle:sigma_m=0.02,bias_m=0.01,dropout=0.1,delay_s=0.05"},
+  };
+}
+
+}  // namespace gaitbench::regression
