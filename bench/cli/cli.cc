@@ -9,9 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/plugin_loader.h"
 #include "algorithms/tracker_registry.h"
+#include "bench/cli/compare_command.h"
 #include "bench/cli/export_command.h"
+#include "bench/cli/run_command.h"
 #include "bench/cli/report_command.h"
+#include "bench/cli/score_command.h"
 #include "bench/cli/shipped_scenes.h"
 #include "datasets/dataset_info.h"
 #include "datasets/export/webdataset_export.h"
@@ -132,7 +136,7 @@ int run_scene(const SceneArgs& args) {
   return 0;
 }
 
-int run_list(const std::string& what) {
+int run_list(const std::string& what, const std::vector<std::string>& plugins) {
   if (what == "sensors") {
     for (const sim::SensorTypeInfo& info : sim::sensor_types()) {
       std::printf("%-15s %s%s\n", std::string(info.type).c_str(),
@@ -142,6 +146,7 @@ int run_list(const std::string& what) {
   } else if (what == "trackers") {
     algorithms::TrackerRegistry registry;
     algorithms::register_builtin_trackers(registry);
+    for (const std::string& plugin : plugins) algorithms::load_plugin(plugin, registry);
     if (registry.trackers().empty()) std::printf("no trackers are built into this version yet\n");
     for (const algorithms::TrackerInfo& info : registry.trackers()) {
       std::printf("%-20s %s%s\n", info.name.c_str(), info.description.c_str(),
@@ -222,11 +227,19 @@ int dispatch(int argc, char** argv) {
   list->add_option("WHAT", list_what, "trackers | sensors | patterns | scenes")
       ->required()
       ->check(CLI::IsMember({"trackers", "sensors", "patterns", "scenes"}));
+  std::vector<std::string> list_plugins;
+  list->add_option("--plugin", list_plugins, "trackers: also those of this library (repeatable)");
 
   ExportArgs export_args;
   CLI::App* export_command = add_export_command(app, export_args);
+  RunArgs run_args;
+  CLI::App* run_command = add_run_command(app, run_args);
   ReportArgs report_args;
   CLI::App* report_command = add_report_command(app, report_args);
+  ScoreArgs score_args;
+  CLI::App* score_command = add_score_command(app, score_args);
+  CompareArgs compare_args;
+  CLI::App* compare_command = add_compare_command(app, compare_args);
 
   try {
     app.parse(argc, argv);
@@ -242,10 +255,13 @@ int dispatch(int argc, char** argv) {
   }
   if (generate->parsed()) return run_generate(gen);
   if (scene->parsed()) return run_scene(scene_args);
-  if (list->parsed()) return run_list(list_what);
+  if (list->parsed()) return run_list(list_what, list_plugins);
   if (info->parsed()) return run_info(info_dir, info_quick);
   if (export_command->parsed()) return run_export(export_args);
+  if (run_command->parsed()) return run_run(run_args);
   if (report_command->parsed()) return run_report(report_args);
+  if (score_command->parsed()) return run_score(score_args);
+  if (compare_command->parsed()) return run_compare(compare_args);
   return 2;
 }
 
