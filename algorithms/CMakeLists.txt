@@ -5,3 +5,9 @@ add_library(gaitbench::algorithms ALIAS gaitbench_algorithms)
 target_include_directories(gaitbench_algorithms PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gaitbench_algorithms PUBLIC gaitbench_sim_core)
 gaitbench_set_warnings(gaitbench_algorithms)
+# Seed 000: legs and feet from a rollator-mounted Kinect.
+target_sources(gaitbench_algorithms PRIVATE
+  legs_feet_kinect/legs_feet_kinect_params.cc legs_feet_kinect/floor_model.cc
+  legs_feet_kinect/segmentation.cc legs_feet_kinect/region_growing.cc
+  legs_feet_kinect/cylinder_fit.cc legs_feet_kinect/plane_fit.cc legs_feet_kinect/bones.cc
+  legs_feet_kinect/kalman_filter.cc legs_feet_kinect/legs_feet_kinect_tracker.cc)

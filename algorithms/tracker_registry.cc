@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "algorithms/legs_feet_kinect/legs_feet_kinect_tracker.h"
+
 namespace gaitbench::algorithms {
 
 void TrackerRegistry::add(TrackerInfo info) {
@@ -20,6 +22,8 @@ const TrackerInfo* TrackerRegistry::find(const std::string& name) const {
   return nullptr;
 }
 
-void register_builtin_trackers(TrackerRegistry& /*registry*/) {}
+void register_builtin_trackers(TrackerRegistry& registry) {
+  registry.add(legs_feet_kinect::tracker_info());
+}
 
 }  // namespace gaitbench::algorithms

@@ -1,1 +1,2 @@
 gaitbench_add_test(algorithms_test SOURCES tracker_registry_test.cc LIBS gaitbench_algorithms)
+add_subdirectory(legs_feet_kinect)

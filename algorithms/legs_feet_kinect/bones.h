@@ -1,0 +1,39 @@
+#pragma once
+// III-D of seed 000: from the leg cylinder and the foot plane to the bone model of one side.
+// Ankle: where the cylinder axis meets the foot plane. Toe: the foot points projected on the plane,
+// their convex hull and its barycentre; the direction ankle -> barycentre is the foot direction
+// and the foot point farthest along it is the toe. Leg point: a fixed distance up the axis.
+
+#include <Eigen/Core>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "algorithms/legs_feet_kinect/cylinder_fit.h"
+#include "algorithms/legs_feet_kinect/plane_fit.h"
+
+namespace gaitbench::algorithms::legs_feet_kinect {
+
+struct Bones {
+  Eigen::Vector3d toe = Eigen::Vector3d::Zero();        // X1
+  Eigen::Vector3d ankle = Eigen::Vector3d::Zero();      // X2
+  Eigen::Vector3d leg_point = Eigen::Vector3d::Zero();  // X3 = X2 + d w
+  Eigen::Vector3d foot_dir = Eigen::Vector3d::UnitX();  // unit, in the foot plane, ankle to toe
+};
+
+class BoneBuilder {
+ public:
+  // nullopt when the axis is (nearly) parallel to the plane or the foot has too few points.
+  std::optional<Bones> build(const Cylinder& leg, const Plane& foot,
+                             std::span<const Eigen::Vector3f> foot_points, double leg_point_m);
+
+  // The convex hull (counter-clockwise) of 2D points, by Andrew's monotone chain; `hull` reused.
+  static void convex_hull(std::vector<Eigen::Vector2d>& pts, std::vector<Eigen::Vector2d>& hull);
+  // Area centroid of a simple polygon (vertex mean when degenerate).
+  static Eigen::Vector2d polygon_centroid(const std::vector<Eigen::Vector2d>& poly);
+
+ private:
+  std::vector<Eigen::Vector2d> projected_, hull_;
+};
+
+}  // namespace gaitbench::algorithms::legs_feet_kinect

@@ -1,0 +1,57 @@
+#pragma once
+// III-A of seed 000: ground and rollator removal. The depth image is turned into an organised grid
+// of points in the rollator frame (x forward, y left, z up over the floor: the calibrated floor
+// plane is z = 0, "computed once and for all"), and every cell is classed as no reading, ground,
+// rollator (a mask learnt once: the rollator does not move in the sensor frame) or Omega, the cells
+// left for the members.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "algorithms/legs_feet_kinect/legs_feet_kinect_params.h"
+#include "sim/core/camera.h"
+#include "sim/core/image.h"
+#include "sim/core/pose.h"
+
+namespace gaitbench::algorithms::legs_feet_kinect {
+
+enum class CellClass : uint8_t { kNone, kGround, kRollator, kOmega };
+
+// The downsampled organised cloud of one frame. Cell (i, j) is pixel (i * step, j * step).
+struct PointGrid {
+  int width = 0;                     // cells
+  int height = 0;                    // cells
+  int step = 1;                      // px per cell
+  std::vector<Eigen::Vector3f> p_R;  // point in the rollator frame (valid where cls != kNone)
+  std::vector<CellClass> cls;
+  int index(int i, int j) const { return j * width + i; }
+};
+
+class FloorModel {
+ public:
+  explicit FloorModel(const LegsFeetKinectParams& params) : params_(params) {}
+  // Forget the rollator mask (a new sequence).
+  void reset();
+  // Fills `grid` from the depth image. The first rollator_mask_frames calls also learn the mask.
+  void classify(const sim::DepthImageMm& depth, const sim::PinholeCamera& camera,
+                const sim::Pose& X_RC, PointGrid& grid);
+  int rollator_cells() const;
+
+ private:
+  void prepare(const sim::PinholeCamera& camera, const sim::Pose& X_RC);
+
+  const LegsFeetKinectParams& params_;
+  sim::PinholeCamera camera_;
+  sim::Pose X_RC_ = sim::Pose::Identity();
+  bool prepared_ = false;
+  int grid_w_ = 0;
+  int grid_h_ = 0;
+  std::vector<Eigen::Vector3f> ray_R_;  // per cell: R_RC * ray(u, v) (scaled to optical z = 1)
+  // Rollator mask learning: per cell, depth range over the learning frames.
+  int frames_seen_ = 0;
+  std::vector<uint16_t> min_mm_, max_mm_;
+  std::vector<uint8_t> rollator_;  // 1 = masked
+};
+
+}  // namespace gaitbench::algorithms::legs_feet_kinect

@@ -1,0 +1,58 @@
+#pragma once
+// IV of seed 000: one Kalman filter per side on the state X = [X1 X2 X3 V1 V2 V3] (eq. 23: toe,
+// ankle, leg point and their velocities), the constant-velocity model of eq. 24 (white
+// acceleration as process noise), the direct measurements of the three points, the two length
+// constraints as pseudo-measurements with a covariance close to zero, linearised (eq. 26: the foot
+// is rigid, (V2 - V1).(X2 - X1) = 0; eq. 27: |X3 - X2|^2 = d^2), and a Mahalanobis gate per point
+// against a chi-square threshold (eq. 28).
+
+#include <Eigen/Core>
+#include <array>
+
+namespace gaitbench::algorithms::legs_feet_kinect {
+
+struct KalmanOptions {
+  double accel_psd = 60.0;             // m^2/s^3
+  double meas_sigma_m = 0.015;         // m
+  double constraint_sigma = 1e-4;      // m^2/s (eq. 26), m^2 (eq. 27)
+  double gate_chi2 = 11.34;            // chi-square(3), 0.99
+  double leg_point_distance_m = 0.25;  // d of eq. 27
+  double init_velocity_sigma = 1.0;    // m/s, velocity uncertainty at start
+};
+
+struct KalmanUpdate {
+  std::array<bool, 3> accepted{};  // per point (toe, ankle, leg point)
+  std::array<double, 3> mahalanobis2{};
+  int accepted_count() const { return accepted[0] + accepted[1] + accepted[2]; }
+};
+
+class SideFilter {
+ public:
+  using State = Eigen::Matrix<double, 18, 1>;
+  using Cov = Eigen::Matrix<double, 18, 18>;
+
+  explicit SideFilter(const KalmanOptions& options) : opt_(options) {}
+  bool initialised() const { return initialised_; }
+  void reset() { initialised_ = false; }
+  // Starts from a measurement with zero velocity.
+  void initialise(const std::array<Eigen::Vector3d, 3>& z);
+  // Eq. 24 over dt seconds.
+  void predict(double dt);
+  // Gates each point, updates with the accepted ones, then applies the two constraints.
+  KalmanUpdate update(const std::array<Eigen::Vector3d, 3>& z);
+  // The two constraints alone (also run after a prediction without measurement).
+  void apply_constraints();
+
+  Eigen::Vector3d point(int i) const { return x_.segment<3>(3 * i); }
+  Eigen::Vector3d velocity(int i) const { return x_.segment<3>(9 + 3 * i); }
+  const State& state() const { return x_; }
+  const Cov& covariance() const { return P_; }
+
+ private:
+  KalmanOptions opt_;
+  bool initialised_ = false;
+  State x_ = State::Zero();
+  Cov P_ = Cov::Identity();
+};
+
+}  // namespace gaitbench::algorithms::legs_feet_kinect

@@ -1,0 +1,176 @@
+#include "algorithms/legs_feet_kinect/legs_feet_kinect_params.h"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+#include <variant>
+
+#include "sim/core/errors.h"
+
+namespace gaitbench::algorithms::legs_feet_kinect {
+namespace {
+
+using P = LegsFeetKinectParams;
+using Member = std::variant<double P::*, int P::*, bool P::*>;
+
+struct Entry {
+  ParamDoc doc;
+  Member member;
+};
+
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> kEntries = {
+      {{"grid_step_px", "px", "use every n-th pixel of rows and columns"}, &P::grid_step_px},
+      {{"floor_margin_m", "m", "height over the floor below which a point is ground"},
+       &P::floor_margin_m},
+      {{"roi_max_height_m", "m", "points above are not legs or feet"}, &P::roi_max_height_m},
+      {{"roi_x_min_m", "m", "region of interest, rollator x from"}, &P::roi_x_min_m},
+      {{"roi_x_max_m", "m", "region of interest, rollator x to"}, &P::roi_x_max_m},
+      {{"roi_half_width_m", "m", "region of interest, |y| up to"}, &P::roi_half_width_m},
+      {{"rollator_mask_frames", "frames", "frames over which the static rollator mask is learnt"},
+       &P::rollator_mask_frames},
+      {{"rollator_static_tol_m", "m", "depth spread of a static (rollator) pixel"},
+       &P::rollator_static_tol_m},
+      {{"connect_jump_m", "m", "3D gap that still connects neighbouring cells"},
+       &P::connect_jump_m},
+      {{"min_member_cells", "cells", "smaller connected sets are noise"}, &P::min_member_cells},
+      {{"foot_seed_max_height_m", "m", "foot part of a member: below this height"},
+       &P::foot_seed_max_height_m},
+      {{"leg_seed_min_height_m", "m", "leg part of a member: above this height"},
+       &P::leg_seed_min_height_m},
+      {{"leg_seed_max_height_m", "m", "leg part of a member: below this height"},
+       &P::leg_seed_max_height_m},
+      {{"neighbourhood_px", "px", "s of eq. 1 (paper 8-10 px)"}, &P::neighbourhood_px},
+      {{"leg_point_tol_m", "m", "s_pts of eq. 2, cylinder"}, &P::leg_point_tol_m},
+      {{"leg_model_tol_m", "m", "s_mod of eq. 4, cylinder"}, &P::leg_model_tol_m},
+      {{"foot_point_tol_m", "m", "s_pts of eq. 2, plane"}, &P::foot_point_tol_m},
+      {{"foot_model_tol_m", "m", "s_mod of eq. 4, plane"}, &P::foot_model_tol_m},
+      {{"max_grow_iterations", "", "bound on region-growing iterations"}, &P::max_grow_iterations},
+      {{"initial_radius_m", "m", "cylinder radius a at the start of a fit (paper 0.05)"},
+       &P::initial_radius_m},
+      {{"lm_max_iterations", "", "Levenberg-Marquardt iterations of a full fit"},
+       &P::lm_max_iterations},
+      {{"grow_lm_iterations", "", "LM iterations per growing step"}, &P::grow_lm_iterations},
+      {{"joint_fit", "bool", "fit both legs with one shared radius (III-C)"}, &P::joint_fit},
+      {{"leg_point_distance_m", "m", "d of eq. 27: leg point up the axis from the ankle"},
+       &P::leg_point_distance_m},
+      {{"min_foot_cells", "cells", "fewest foot points for a foot plane"}, &P::min_foot_cells},
+      {{"min_leg_cells", "cells", "fewest leg points for a cylinder"}, &P::min_leg_cells},
+      {{"accel_psd", "m^2/s^3", "white-acceleration density of the constant-velocity model"},
+       &P::accel_psd},
+      {{"meas_sigma_m", "m", "per-axis sigma of a direct measurement"}, &P::meas_sigma_m},
+      {{"constraint_sigma", "m^2/s, m^2", "sigma of the length constraints (eq. 26, 27)"},
+       &P::constraint_sigma},
+      {{"gate_chi2", "", "Mahalanobis gate per point (chi-square 3 dof)"}, &P::gate_chi2},
+      {{"max_coast_frames", "frames", "frames predicted without a measurement"},
+       &P::max_coast_frames},
+      {{"reinit_after_rejections", "frames", "rejected frames before the filter restarts"},
+       &P::reinit_after_rejections},
+  };
+  return kEntries;
+}
+
+void require(bool ok, const char* field, const std::string& rule) {
+  if (!ok) throw sim::ParamError(field, rule);
+}
+
+}  // namespace
+
+void LegsFeetKinectParams::validate() const {
+  require(grid_step_px >= 1 && grid_step_px <= 8, "grid_step_px", "must be in [1, 8]");
+  require(floor_margin_m >= 0 && floor_margin_m < 0.2, "floor_margin_m", "must be in [0, 0.2)");
+  require(roi_max_height_m > floor_margin_m, "roi_max_height_m", "must be > floor_margin_m");
+  require(roi_x_min_m < roi_x_max_m, "roi_x_min_m", "must be < roi_x_max_m");
+  require(roi_half_width_m > 0, "roi_half_width_m", "must be > 0");
+  require(rollator_mask_frames >= 0, "rollator_mask_frames", "must be >= 0");
+  require(rollator_static_tol_m > 0, "rollator_static_tol_m", "must be > 0");
+  require(connect_jump_m > 0, "connect_jump_m", "must be > 0");
+  require(min_member_cells >= 1, "min_member_cells", "must be >= 1");
+  require(foot_seed_max_height_m > floor_margin_m, "foot_seed_max_height_m",
+          "must be > floor_margin_m");
+  require(leg_seed_min_height_m >= foot_seed_max_height_m, "leg_seed_min_height_m",
+          "must be >= foot_seed_max_height_m");
+  require(leg_seed_max_height_m > leg_seed_min_height_m, "leg_seed_max_height_m",
+          "must be > leg_seed_min_height_m");
+  require(neighbourhood_px >= 1 && neighbourhood_px <= 32, "neighbourhood_px",
+          "must be in [1, 32]");
+  require(leg_point_tol_m > 0, "leg_point_tol_m", "must be > 0");
+  require(leg_model_tol_m > 0, "leg_model_tol_m", "must be > 0");
+  require(foot_point_tol_m > 0, "foot_point_tol_m", "must be > 0");
+  require(foot_model_tol_m > 0, "foot_model_tol_m", "must be > 0");
+  require(max_grow_iterations >= 0, "max_grow_iterations", "must be >= 0");
+  require(initial_radius_m > 0 && initial_radius_m < 0.3, "initial_radius_m",
+          "must be in (0, 0.3)");
+  require(lm_max_iterations >= 1, "lm_max_iterations", "must be >= 1");
+  require(grow_lm_iterations >= 1, "grow_lm_iterations", "must be >= 1");
+  require(leg_point_distance_m > 0, "leg_point_distance_m", "must be > 0");
+  require(min_foot_cells >= 3, "min_foot_cells", "must be >= 3");
+  require(min_leg_cells >= 5, "min_leg_cells", "must be >= 5");
+  require(accel_psd > 0, "accel_psd", "must be > 0");
+  require(meas_sigma_m > 0, "meas_sigma_m", "must be > 0");
+  require(constraint_sigma > 0, "constraint_sigma", "must be > 0");
+  require(gate_chi2 > 0, "gate_chi2", "must be > 0");
+  require(max_coast_frames >= 0, "max_coast_frames", "must be >= 0");
+  require(reinit_after_rejections >= 1, "reinit_after_rejections", "must be >= 1");
+}
+
+void set_param(LegsFeetKinectParams& params, const std::string& key, const std::string& value) {
+  for (const Entry& e : entries()) {
+    if (key != e.doc.name) continue;
+    const char* first = value.data();
+    const char* last = value.data() + value.size();
+    if (auto* d = std::get_if<double P::*>(&e.member)) {
+      double v = 0;
+      auto [ptr, ec] = std::from_chars(first, last, v);
+      if (ec != std::errc() || ptr != last || !std::isfinite(v)) {
+        throw sim::ParamError(key, "must be a number, got '" + value + "'");
+      }
+      params.*(*d) = v;
+    } else if (auto* i = std::get_if<int P::*>(&e.member)) {
+      int v = 0;
+      auto [ptr, ec] = std::from_chars(first, last, v);
+      if (ec != std::errc() || ptr != last) {
+        throw sim::ParamError(key, "must be an integer, got '" + value + "'");
+      }
+      params.*(*i) = v;
+    } else {
+      const auto* b = std::get_if<bool P::*>(&e.member);
+      if (value == "true" || value == "1") {
+        params.*(*b) = true;
+      } else if (value == "false" || value == "0") {
+        params.*(*b) = false;
+      } else {
+        throw sim::ParamError(key, "must be true or false, got '" + value + "'");
+      }
+    }
+    return;
+  }
+  throw sim::ParamError(key, "is not a parameter of legs_feet_kinect");
+}
+
+const std::vector<ParamDoc>& param_docs() {
+  static const std::vector<ParamDoc> kDocs = [] {
+    std::vector<ParamDoc> docs;
+    for (const Entry& e : entries()) docs.push_back(e.doc);
+    return docs;
+  }();
+  return kDocs;
+}
+
+std::string param_value(const LegsFeetKinectParams& params, const std::string& key) {
+  for (const Entry& e : entries()) {
+    if (key != e.doc.name) continue;
+    std::ostringstream os;
+    if (auto* d = std::get_if<double P::*>(&e.member)) {
+      os << params.*(*d);
+    } else if (auto* i = std::get_if<int P::*>(&e.member)) {
+      os << params.*(*i);
+    } else {
+      os << ((params.*(*std::get_if<bool P::*>(&e.member))) ? "true" : "false");
+    }
+    return os.str();
+  }
+  throw sim::ParamError(key, "is not a parameter of legs_feet_kinect");
+}
+
+}  // namespace gaitbench::algorithms::legs_feet_kinect

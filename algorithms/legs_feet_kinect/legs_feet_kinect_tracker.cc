@@ -1,0 +1,191 @@
+#include "algorithms/legs_feet_kinect/legs_feet_kinect_tracker.h"
+
+#include <cmath>
+#include <memory>
+
+#include "algorithms/tracker_registry.h"
+
+namespace gaitbench::algorithms::legs_feet_kinect {
+namespace {
+
+KalmanOptions kalman_options(const LegsFeetKinectParams& p) {
+  KalmanOptions o;
+  o.accel_psd = p.accel_psd;
+  o.meas_sigma_m = p.meas_sigma_m;
+  o.constraint_sigma = p.constraint_sigma;
+  o.gate_chi2 = p.gate_chi2;
+  o.leg_point_distance_m = p.leg_point_distance_m;
+  return o;
+}
+
+// Estimate joint slots (CONTRACTS.md order).
+constexpr int kAnkle[2] = {15, 20};
+constexpr int kToe[2] = {17, 22};
+const char* const kElevation[2] = {"foot_elevation_l", "foot_elevation_r"};
+const char* const kBearing[2] = {"foot_bearing_l", "foot_bearing_r"};
+const char* const kAnkleAngle[2] = {"ankle_dorsiflexion_l", "ankle_dorsiflexion_r"};
+
+}  // namespace
+
+LegsFeetKinectTracker::LegsFeetKinectTracker(LegsFeetKinectParams params)
+    : params_((params.validate(), params)),
+      floor_(params_),
+      segmenter_(params_),
+      filters_{SideFilter(kalman_options(params_)), SideFilter(kalman_options(params_))} {
+  reset();
+}
+
+void LegsFeetKinectTracker::reset() {
+  floor_.reset();
+  for (auto& f : filters_) f.reset();
+  frames_unmeasured_ = {0, 0};
+  rejections_ = {0, 0};
+  last_ns_.reset();
+  diag_ = {};
+}
+
+void LegsFeetKinectTracker::measure_side(int s) {
+  SideDiagnostics& d = diag_.side[static_cast<size_t>(s)];
+  const MemberSeeds& seed = seeds_[static_cast<size_t>(s)];
+  d.member = seed.found;
+  if (!seed.found) return;
+  GrowOptions leg_opt{params_.neighbourhood_px, params_.leg_point_tol_m, params_.leg_model_tol_m,
+                      params_.max_grow_iterations, params_.grow_lm_iterations};
+  GrowOptions foot_opt{params_.neighbourhood_px, params_.foot_point_tol_m, params_.foot_model_tol_m,
+                       params_.max_grow_iterations, 1};
+  auto& leg_pts = leg_points_[static_cast<size_t>(s)];
+  auto& foot_pts = foot_points_[static_cast<size_t>(s)];
+  auto& leg_cells = seeds_[static_cast<size_t>(s)].leg;
+  auto& foot_cells = seeds_[static_cast<size_t>(s)].foot;
+  if (static_cast<int>(leg_cells.size()) >= params_.min_leg_cells) {
+    d.cylinder = initial_cylinder(leg_pts, params_.initial_radius_m);
+    fit_cylinder(leg_pts, d.cylinder, params_.lm_max_iterations);
+    grower_.grow_cylinder(grid_, s, leg_opt, leg_cells, leg_pts, d.cylinder);
+    d.leg = d.cylinder.a > 0.0 && d.cylinder.a < 0.3;
+  }
+  if (static_cast<int>(foot_cells.size()) >= params_.min_foot_cells) {
+    d.plane = fit_plane(foot_pts);
+    grower_.grow_plane(grid_, 2 + s, foot_opt, foot_cells, foot_pts, d.plane);
+    d.foot = true;
+  }
+  d.leg_cells = static_cast<int>(leg_cells.size());
+  d.foot_cells = static_cast<int>(foot_cells.size());
+}
+
+void LegsFeetKinectTracker::filter_side(int s, double dt, Estimate& out) {
+  SideDiagnostics& d = diag_.side[static_cast<size_t>(s)];
+  SideFilter& f = filters_[static_cast<size_t>(s)];
+  const auto si = static_cast<size_t>(s);
+  if (f.initialised()) f.predict(dt);
+  bool measured = false;
+  if (d.measured) {
+    const std::array<Eigen::Vector3d, 3> z = {d.measured->toe, d.measured->ankle,
+                                              d.measured->leg_point};
+    if (!f.initialised()) {
+      f.initialise(z);
+      measured = true;
+      rejections_[si] = 0;
+    } else {
+      d.update = f.update(z);
+      if (d.update.accepted_count() > 0) {
+        measured = true;
+        rejections_[si] = 0;
+      } else if (++rejections_[si] >= params_.reinit_after_rejections) {
+        // Consistently far from the prediction: the track was lost, start again.
+        f.initialise(z);
+        measured = true;
+        rejections_[si] = 0;
+      }
+    }
+  } else if (f.initialised()) {
+    f.apply_constraints();
+  }
+  frames_unmeasured_[si] = measured ? 0 : frames_unmeasured_[si] + 1;
+  if (!f.initialised() || frames_unmeasured_[si] > params_.max_coast_frames) {
+    if (frames_unmeasured_[si] > params_.max_coast_frames) f.reset();
+    return;
+  }
+  d.reported = true;
+  const double conf = measured ? 1.0 : 0.5;
+  const Eigen::Vector3d toe = f.point(0), ankle = f.point(1), leg = f.point(2);
+  out.joints[static_cast<size_t>(kToe[s])] = JointEstimate{toe, conf};
+  out.joints[static_cast<size_t>(kAnkle[s])] = JointEstimate{ankle, conf};
+  // The foot axis: ankle to toe of the filtered bones.
+  const Eigen::Vector3d axis = toe - ankle;
+  out.angles_rad.emplace_back(kElevation[s], std::atan2(axis.z(), std::hypot(axis.x(), axis.y())));
+  out.angles_rad.emplace_back(kBearing[s], std::atan2(axis.y(), axis.x()));
+  const Eigen::Vector3d w = (leg - ankle).normalized();
+  const double c = std::clamp(w.dot(axis.normalized()), -1.0, 1.0);
+  out.angles_rad.emplace_back(kAnkleAngle[s], M_PI / 2 - std::acos(c));
+}
+
+Estimate LegsFeetKinectTracker::process(const FrameSet& frames) {
+  Estimate out;
+  out.stamp = frames.stamp;
+  diag_ = {};
+  const double dt =
+      last_ns_ ? std::max(1e-4, static_cast<double>(frames.stamp.ns - *last_ns_) * 1e-9) : 0.0;
+  last_ns_ = frames.stamp.ns;
+  const DepthView* view = nullptr;
+  for (const DepthView& v : frames.depth) {
+    if (v.depth_mm != nullptr) {
+      view = &v;
+      break;
+    }
+  }
+  if (view != nullptr) {
+    floor_.classify(*view->depth_mm, view->camera, view->X_RC, grid_);
+    for (CellClass c : grid_.cls) diag_.omega_cells += c == CellClass::kOmega;
+    segmenter_.segment(grid_, seeds_);
+    grower_.start_frame(grid_);
+    for (int s = 0; s < 2; ++s) {
+      const auto si = static_cast<size_t>(s);
+      grower_.claim(grid_, seeds_[si].leg, s, leg_points_[si]);
+      grower_.claim(grid_, seeds_[si].foot, 2 + s, foot_points_[si]);
+    }
+    for (int s = 0; s < 2; ++s) measure_side(s);
+    auto& L = diag_.side[kLeft];
+    auto& R = diag_.side[kRight];
+    if (params_.joint_fit && L.leg && R.leg) {
+      Cylinder cl = L.cylinder, cr = R.cylinder;
+      fit_cylinder_pair(leg_points_[kLeft], leg_points_[kRight], cl, cr, params_.lm_max_iterations);
+      if (cl.a > 0.0 && cl.a < 0.3) {
+        L.cylinder = cl;
+        R.cylinder = cr;
+      }
+    }
+    for (int s = 0; s < 2; ++s) {
+      SideDiagnostics& d = diag_.side[static_cast<size_t>(s)];
+      if (d.leg && d.foot) {
+        d.measured = bone_builder_.build(d.cylinder, d.plane, foot_points_[static_cast<size_t>(s)],
+                                         params_.leg_point_distance_m);
+      }
+    }
+  }
+  for (int s = 0; s < 2; ++s) filter_side(s, dt, out);
+  return out;
+}
+
+std::optional<Eigen::Vector3d> LegsFeetKinectTracker::leg_point(int side) const {
+  if (!diag_.side[static_cast<size_t>(side)].reported) return std::nullopt;
+  return filters_[static_cast<size_t>(side)].point(2);
+}
+
+}  // namespace gaitbench::algorithms::legs_feet_kinect
+
+namespace gaitbench::algorithms::legs_feet_kinect {
+
+TrackerInfo tracker_info() {
+  TrackerInfo info;
+  info.name = "legs_feet_kinect";
+  info.description =
+      "seed 000: feet and legs from a rollator Kinect (cylinder legs, plane feet, Kalman filter)";
+  const LegsFeetKinectParams defaults;
+  for (const ParamDoc& doc : param_docs()) {
+    info.params.push_back({doc.name, param_value(defaults, doc.name), doc.unit, doc.description});
+  }
+  info.make = [] { return std::make_unique<LegsFeetKinectTracker>(); };
+  return info;
+}
+
+}  // namespace gaitbench::algorithms::legs_feet_kinect

@@ -1,0 +1,83 @@
+#pragma once
+// The legs_feet_kinect tracker (seed 000): a Kinect on the rollator looking down and back at the
+// user's feet; per frame: ground and rollator removal (floor_model), the two members and their leg
+// and foot parts (segmentation), region growing of a cylinder per leg and a plane per foot
+// (region_growing, cylinder_fit, plane_fit), the joint fit of both legs with one radius, the bones
+// (bones), and a Kalman filter per side (kalman_filter). Outputs toe_l/r and ankle_l/r in the
+// rollator frame, foot_elevation_l/r, foot_bearing_l/r and ankle_dorsiflexion_l/r. The leg point
+// (X3, a fixed distance up the shank: not the knee) is available from leg_point().
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "algorithms/legs_feet_kinect/bones.h"
+#include "algorithms/legs_feet_kinect/floor_model.h"
+#include "algorithms/legs_feet_kinect/kalman_filter.h"
+#include "algorithms/legs_feet_kinect/legs_feet_kinect_params.h"
+#include "algorithms/legs_feet_kinect/region_growing.h"
+#include "algorithms/legs_feet_kinect/segmentation.h"
+#include "algorithms/tracker.h"
+
+namespace gaitbench::algorithms::legs_feet_kinect {
+
+// What one frame found, per side (for tests and diagnosis).
+struct SideDiagnostics {
+  bool member = false;
+  bool leg = false;
+  bool foot = false;
+  int leg_cells = 0;
+  int foot_cells = 0;
+  Cylinder cylinder;
+  Plane plane;
+  std::optional<Bones> measured;  // before the filter
+  KalmanUpdate update;
+  bool reported = false;
+};
+
+struct FrameDiagnostics {
+  int omega_cells = 0;
+  std::array<SideDiagnostics, 2> side;
+};
+
+class LegsFeetKinectTracker final : public Tracker {
+ public:
+  explicit LegsFeetKinectTracker(LegsFeetKinectParams params = {});
+  std::string name() const override { return "legs_feet_kinect"; }
+  std::vector<SensorRequirement> required_sensors() const override { return {{"kinect_v1", 1}}; }
+  void reset() override;
+  Estimate process(const FrameSet& frames) override;
+
+  const LegsFeetKinectParams& params() const { return params_; }
+  const FrameDiagnostics& diagnostics() const { return diag_; }
+  // X3 of the side's filter in the rollator frame, when reported in the last frame.
+  std::optional<Eigen::Vector3d> leg_point(int side) const;
+
+ private:
+  void measure_side(int side);
+  void filter_side(int side, double dt, Estimate& out);
+
+  LegsFeetKinectParams params_;
+  FloorModel floor_;
+  Segmenter segmenter_;
+  RegionGrower grower_;
+  BoneBuilder bone_builder_;
+  PointGrid grid_;
+  std::array<MemberSeeds, 2> seeds_;
+  std::array<std::vector<Eigen::Vector3f>, 2> leg_points_, foot_points_;
+  std::array<SideFilter, 2> filters_;
+  std::array<int, 2> frames_unmeasured_{};
+  std::array<int, 2> rejections_{};
+  std::optional<int64_t> last_ns_;
+  FrameDiagnostics diag_;
+};
+
+}  // namespace gaitbench::algorithms::legs_feet_kinect
+
+namespace gaitbench::algorithms {
+struct TrackerInfo;
+namespace legs_feet_kinect {
+// Its registry entry: name, description, every parameter with its default and unit.
+TrackerInfo tracker_info();
+}  // namespace legs_feet_kinect
+}  // namespace gaitbench::algorithms

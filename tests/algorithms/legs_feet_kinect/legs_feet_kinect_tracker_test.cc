@@ -1,0 +1,156 @@
+// End to end: the tracker on frames the real Simulator renders from
+// scenes/rollator_kinect_feet.yaml (OSMesa, Kinect noise), scored against the frames' ground truth
+// in the rollator frame.
+#include "algorithms/legs_feet_kinect/legs_feet_kinect_tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "algorithms/tracker_registry.h"
+#include "sim/body/skeleton.h"
+#include "sim/core/errors.h"
+#include "sim/scene/scene_loader.h"
+#include "sim/scene/simulator.h"
+
+namespace gaitbench::algorithms::legs_feet_kinect {
+namespace {
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(std::min<double>(v.size() - 1, q * (v.size() - 1) + 0.5))];
+}
+
+double angle_of(const Estimate& e, const std::string& name, bool& found) {
+  for (const auto& [n, v] : e.angles_rad) {
+    if (n == name) {
+      found = true;
+      return v;
+    }
+  }
+  found = false;
+  return 0;
+}
+
+struct SceneScore {
+  int frames = 0;
+  int visible[2] = {0, 0};
+  int estimated[2] = {0, 0};
+  std::vector<double> toe_mm, ankle_mm, elevation_deg, bearing_deg;
+  int outlier_frames_rejected = 0;
+};
+
+// The foot counts as visible when its toe and ankle surfaces are seen.
+SceneScore run_scene(const std::vector<std::string>& sets, int frames, int corrupt_frame = -1) {
+  sim::Scene scene = sim::load_scene(
+      std::string(GAITBENCH_SOURCE_DIR) + "/scenes/rollator_kinect_feet.yaml", sets);
+  sim::Simulator simulator(std::move(scene));
+  const sim::DepthSensorInfo& info = simulator.depth_sensors().at(0);
+  LegsFeetKinectTracker tracker;
+  sim::DepthFrame frame;
+  SceneScore score;
+  const int toe[2] = {static_cast<int>(sim::Joint::kToeL), static_cast<int>(sim::Joint::kToeR)};
+  const int ankle[2] = {static_cast<int>(sim::Joint::kAnkleL),
+                        static_cast<int>(sim::Joint::kAnkleR)};
+  const int heel[2] = {static_cast<int>(sim::Joint::kHeelL), static_cast<int>(sim::Joint::kHeelR)};
+  const char* elev[2] = {"foot_elevation_l", "foot_elevation_r"};
+  const char* bear[2] = {"foot_bearing_l", "foot_bearing_r"};
+  const int n = std::min<int>(frames, static_cast<int>(info.frame_count));
+  for (int f = 0; f < n; ++f) {
+    if (!simulator.depth_frame_time(0, f)) continue;  // dropped before the host
+    simulator.render_depth_frame(0, f, frame);
+    if (f == corrupt_frame) {
+      // A corrupted image: every reading shifted 25 cm back (a wrong disparity offset).
+      for (size_t i = 0; i < frame.depth_mm.size(); ++i)
+        if (frame.depth_mm.data()[i] != 0) frame.depth_mm.data()[i] += 250;
+    }
+    FrameSet fs;
+    fs.stamp = frame.stamp;
+    fs.depth.push_back({info.id, frame.stamp, info.camera, info.X_MC_calibrated, &frame.depth_mm});
+    const Estimate e = tracker.process(fs);
+    if (f == corrupt_frame) {
+      const auto& d = tracker.diagnostics();
+      for (int s = 0; s < 2; ++s)
+        if (d.side[static_cast<size_t>(s)].measured &&
+            d.side[static_cast<size_t>(s)].update.accepted_count() == 0)
+          ++score.outlier_frames_rejected;
+    }
+    ++score.frames;
+    for (int s = 0; s < 2; ++s) {
+      const bool vis = frame.visible[static_cast<size_t>(toe[s])] &&
+                       frame.visible[static_cast<size_t>(ankle[s])];
+      if (!vis) continue;
+      ++score.visible[s];
+      const auto& te = e.joints[static_cast<size_t>(toe[s])];
+      const auto& ae = e.joints[static_cast<size_t>(ankle[s])];
+      if (!te || !ae) continue;
+      ++score.estimated[s];
+      score.toe_mm.push_back(1000 * (te->p_RJ - frame.p_RJ[static_cast<size_t>(toe[s])]).norm());
+      score.ankle_mm.push_back(1000 *
+                               (ae->p_RJ - frame.p_RJ[static_cast<size_t>(ankle[s])]).norm());
+      const Eigen::Vector3d axis =
+          frame.p_RJ[static_cast<size_t>(toe[s])] - frame.p_RJ[static_cast<size_t>(heel[s])];
+      const double el_true = std::atan2(axis.z(), std::hypot(axis.x(), axis.y()));
+      const double be_true = std::atan2(axis.y(), axis.x());
+      bool found = false;
+      const double el = angle_of(e, elev[s], found);
+      if (found) score.elevation_deg.push_back(std::abs(el - el_true) * 180 / M_PI);
+      const double be = angle_of(e, bear[s], found);
+      if (found) score.bearing_deg.push_back(std::abs(be - be_true) * 180 / M_PI);
+    }
+  }
+  return score;
+}
+
+void print(const char* label, const SceneScore& s) {
+  auto share_below = [](const std::vector<double>& v, double x) {
+    return v.empty() ? 0.0
+                     : static_cast<double>(
+                           std::count_if(v.begin(), v.end(), [x](double e) { return e < x; })) /
+                           static_cast<double>(v.size());
+  };
+  std::printf(
+      "%s: frames %d, visible l/r %d/%d, estimated l/r %d/%d (detection %.3f)\n"
+      "  toe mm median %.1f p90 %.1f | ankle mm median %.1f p90 %.1f\n"
+      "  elevation deg median %.2f p90 %.2f, share < 5 deg %.3f | bearing deg median %.2f p90 "
+      "%.2f\n",
+      label, s.frames, s.visible[0], s.visible[1], s.estimated[0], s.estimated[1],
+      static_cast<double>(s.estimated[0] + s.estimated[1]) /
+          std::max(1, s.visible[0] + s.visible[1]),
+      percentile(s.toe_mm, 0.5), percentile(s.toe_mm, 0.9), percentile(s.ankle_mm, 0.5),
+      percentile(s.ankle_mm, 0.9), percentile(s.elevation_deg, 0.5),
+      percentile(s.elevation_deg, 0.9), share_below(s.elevation_deg, 5.0),
+      percentile(s.bearing_deg, 0.5), percentile(s.bearing_deg, 0.9));
+}
+
+TEST(LegsFeetKinectTrackerTest, TracksFeetOnTheShippedScene) {
+  const SceneScore s = run_scene({}, 300);
+  print("rollator_kinect_feet", s);
+  ASSERT_GT(s.visible[0] + s.visible[1], 100);
+  EXPECT_GT(s.estimated[0] + s.estimated[1], 0);
+}
+
+TEST(LegsFeetKinectTrackerTest, IsRegisteredWithItsParameters) {
+  TrackerRegistry registry;
+  register_builtin_trackers(registry);
+  const TrackerInfo* info = registry.find("legs_feet_kinect");
+  ASSERT_NE(info, nullptr);
+  EXPECT_GE(info->params.size(), 30u);
+  auto tracker = info->make();
+  EXPECT_EQ(tracker->name(), "legs_feet_kinect");
+  LegsFeetKinectParams p;
+  set_param(p, "neighbourhood_px", "10");
+  EXPECT_DOUBLE_EQ(p.neighbourhood_px, 10.0);
+  EXPECT_THROW(set_param(p, "nope", "1"), sim::ParamError);
+  EXPECT_THROW(set_param(p, "neighbourhood_px", "x"), sim::ParamError);
+  p.neighbourhood_px = 0;
+  EXPECT_THROW(p.validate(), sim::ParamError);
+}
+
+}  // namespace
+}  // namespace gaitbench::algorithms::legs_feet_kinect
