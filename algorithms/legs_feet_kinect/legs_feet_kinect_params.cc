@@ -54,6 +54,13 @@ const std::vector<Entry>& entries() {
       {{"joint_fit", "bool", "fit both legs with one shared radius (III-C)"}, &P::joint_fit},
       {{"leg_point_distance_m", "m", "d of eq. 27: leg point up the axis from the ankle"},
        &P::leg_point_distance_m},
+      {{"max_leg_tilt_deg", "deg", "leg axes further from vertical are failed fits"},
+       &P::max_leg_tilt_deg},
+      {{"max_foot_length_m", "m", "ankle-to-toe longer than this is a failed fit"},
+       &P::max_foot_length_m},
+      {{"foot_axis_offset_deg", "deg",
+        "heel-to-toe axis above the ankle-to-toe line (calibration)"},
+       &P::foot_axis_offset_deg},
       {{"min_foot_cells", "cells", "fewest foot points for a foot plane"}, &P::min_foot_cells},
       {{"min_leg_cells", "cells", "fewest leg points for a cylinder"}, &P::min_leg_cells},
       {{"accel_psd", "m^2/s^3", "white-acceleration density of the constant-velocity model"},
@@ -104,6 +111,9 @@ void LegsFeetKinectParams::validate() const {
   require(lm_max_iterations >= 1, "lm_max_iterations", "must be >= 1");
   require(grow_lm_iterations >= 1, "grow_lm_iterations", "must be >= 1");
   require(leg_point_distance_m > 0, "leg_point_distance_m", "must be > 0");
+  require(max_leg_tilt_deg > 0 && max_leg_tilt_deg <= 90, "max_leg_tilt_deg", "must be in (0, 90]");
+  require(max_foot_length_m > 0, "max_foot_length_m", "must be > 0");
+  require(std::abs(foot_axis_offset_deg) < 45, "foot_axis_offset_deg", "must be in (-45, 45)");
   require(min_foot_cells >= 3, "min_foot_cells", "must be >= 3");
   require(min_leg_cells >= 5, "min_leg_cells", "must be >= 5");
   require(accel_psd > 0, "accel_psd", "must be > 0");

@@ -45,8 +45,17 @@ struct LegsFeetKinectParams {
 
   // --- III-D: bones ---
   double leg_point_distance_m = 0.25;  // m; d of eq. 27: the leg point up the axis from the ankle
-  int min_foot_cells = 20;             // cells; fewer foot points give no foot plane (ours)
-  int min_leg_cells = 30;              // cells; fewer leg points give no cylinder (ours)
+  double max_leg_tilt_deg = 60.0;      // deg; a leg axis further from vertical is a failed fit
+                                       // (III-B.2.b: the leg is never parallel to the ground)
+  double max_foot_length_m = 0.35;     // m; ankle-to-toe longer than this is a failed fit (ours)
+  double foot_axis_offset_deg = 11.0;  // deg; added to the pitch of the ankle-to-toe line to give
+                                       // the heel-to-toe elevation of CONTRACTS.md: the ankle sits
+                                       // above the heel, so that line dips toward the toe. A
+                                       // calibration constant (a flat-foot standing frame),
+                                       // measured once on the shipped scene's subject; 0 = the
+                                       // paper's raw ankle-to-toe angle
+  int min_foot_cells = 20;  // cells; fewer foot points give no foot plane (ours)
+  int min_leg_cells = 30;   // cells; fewer leg points give no cylinder (ours)
 
   // --- IV: Kalman filter, one per side ---
   double accel_psd = 60.0;         // m^2/s^3; white-acceleration density of the eq. 24 model (ours)

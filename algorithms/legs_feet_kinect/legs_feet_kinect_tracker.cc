@@ -61,7 +61,8 @@ void LegsFeetKinectTracker::measure_side(int s) {
     d.cylinder = initial_cylinder(leg_pts, params_.initial_radius_m);
     fit_cylinder(leg_pts, d.cylinder, params_.lm_max_iterations);
     grower_.grow_cylinder(grid_, s, leg_opt, leg_cells, leg_pts, d.cylinder);
-    d.leg = d.cylinder.a > 0.0 && d.cylinder.a < 0.3;
+    d.leg = d.cylinder.a > 0.0 && d.cylinder.a < 0.3 &&
+            d.cylinder.axis().z() >= std::cos(params_.max_leg_tilt_deg * M_PI / 180.0);
   }
   if (static_cast<int>(foot_cells.size()) >= params_.min_foot_cells) {
     d.plane = fit_plane(foot_pts);
@@ -112,7 +113,8 @@ void LegsFeetKinectTracker::filter_side(int s, double dt, Estimate& out) {
   out.joints[static_cast<size_t>(kAnkle[s])] = JointEstimate{ankle, conf};
   // The foot axis: ankle to toe of the filtered bones.
   const Eigen::Vector3d axis = toe - ankle;
-  out.angles_rad.emplace_back(kElevation[s], std::atan2(axis.z(), std::hypot(axis.x(), axis.y())));
+  out.angles_rad.emplace_back(kElevation[s], std::atan2(axis.z(), std::hypot(axis.x(), axis.y())) +
+                                                 params_.foot_axis_offset_deg * M_PI / 180.0);
   out.angles_rad.emplace_back(kBearing[s], std::atan2(axis.y(), axis.x()));
   const Eigen::Vector3d w = (leg - ankle).normalized();
   const double c = std::clamp(w.dot(axis.normalized()), -1.0, 1.0);
@@ -149,7 +151,8 @@ Estimate LegsFeetKinectTracker::process(const FrameSet& frames) {
     if (params_.joint_fit && L.leg && R.leg) {
       Cylinder cl = L.cylinder, cr = R.cylinder;
       fit_cylinder_pair(leg_points_[kLeft], leg_points_[kRight], cl, cr, params_.lm_max_iterations);
-      if (cl.a > 0.0 && cl.a < 0.3) {
+      const double min_wz = std::cos(params_.max_leg_tilt_deg * M_PI / 180.0);
+      if (cl.a > 0.0 && cl.a < 0.3 && cl.axis().z() >= min_wz && cr.axis().z() >= min_wz) {
         L.cylinder = cl;
         R.cylinder = cr;
       }
@@ -159,6 +162,12 @@ Estimate LegsFeetKinectTracker::process(const FrameSet& frames) {
       if (d.leg && d.foot) {
         d.measured = bone_builder_.build(d.cylinder, d.plane, foot_points_[static_cast<size_t>(s)],
                                          params_.leg_point_distance_m);
+        // A failed fit: the ankle off the ground-to-knee band, or a foot longer than a foot.
+        if (d.measured &&
+            (d.measured->ankle.z() < 0.0 || d.measured->ankle.z() > params_.leg_seed_max_height_m ||
+             (d.measured->toe - d.measured->ankle).norm() > params_.max_foot_length_m)) {
+          d.measured.reset();
+        }
       }
     }
   }

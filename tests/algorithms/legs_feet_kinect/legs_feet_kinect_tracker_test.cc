@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -81,6 +82,29 @@ SceneScore run_scene(const std::vector<std::string>& sets, int frames, int corru
           ++score.outlier_frames_rejected;
     }
     ++score.frames;
+    if (std::getenv("LFK_DEBUG") != nullptr) {
+      const auto& d = tracker.diagnostics();
+      for (int s = 0; s < 2; ++s) {
+        const auto& sd = d.side[static_cast<size_t>(s)];
+        const Eigen::Vector3d ta = frame.p_RJ[static_cast<size_t>(ankle[s])];
+        const Eigen::Vector3d tt = frame.p_RJ[static_cast<size_t>(toe[s])];
+        const Eigen::Vector3d th = frame.p_RJ[static_cast<size_t>(heel[s])];
+        const Eigen::Vector3d ax = tt - th;
+        std::printf("f%d s%d omega %d leg %d foot %d | a %.3f axis %.2f %.2f %.2f n %.2f %.2f %.2f",
+                    f, s, d.omega_cells, sd.leg_cells, sd.foot_cells, sd.cylinder.a,
+                    sd.cylinder.axis().x(), sd.cylinder.axis().y(), sd.cylinder.axis().z(),
+                    sd.plane.normal().x(), sd.plane.normal().y(), sd.plane.normal().z());
+        std::printf(" | GT ankle %.3f %.3f %.3f toe %.3f %.3f %.3f el %.1f", ta.x(), ta.y(), ta.z(),
+                    tt.x(), tt.y(), tt.z(),
+                    std::atan2(ax.z(), std::hypot(ax.x(), ax.y())) * 180 / M_PI);
+        if (sd.measured) {
+          const Eigen::Vector3d ma = sd.measured->ankle, mt = sd.measured->toe;
+          std::printf(" | M ankle %.3f %.3f %.3f toe %.3f %.3f %.3f acc %d", ma.x(), ma.y(), ma.z(),
+                      mt.x(), mt.y(), mt.z(), sd.update.accepted_count());
+        }
+        std::printf("\n");
+      }
+    }
     for (int s = 0; s < 2; ++s) {
       const bool vis = frame.visible[static_cast<size_t>(toe[s])] &&
                        frame.visible[static_cast<size_t>(ankle[s])];
