@@ -31,7 +31,8 @@ struct LegsFeetKinectParams {
 
   // --- III-B.1: region growing ---
   double neighbourhood_px = 8.0;    // px; s of eq. 1 (paper: 8-10 px in the depth map)
-  double leg_point_tol_m = 0.015;   // m; s_pts of eq. 2 for the cylinder (paper: no value)
+  double leg_point_tol_m = 0.010;   // m; s_pts of eq. 2 for the cylinder (paper: no value; ours,
+                                    // on the shipped scene: 15 mm lets the leg leak into the foot)
   double leg_model_tol_m = 0.008;   // m; s_mod of eq. 4 for the cylinder (paper: no value)
   double foot_point_tol_m = 0.015;  // m; s_pts for the plane (paper: no value)
   double foot_model_tol_m = 0.008;  // m; s_mod for the plane (paper: no value)
@@ -54,8 +55,8 @@ struct LegsFeetKinectParams {
                                        // calibration constant (a flat-foot standing frame),
                                        // measured once on the shipped scene's subject; 0 = the
                                        // paper's raw ankle-to-toe angle
-  int min_foot_cells = 20;  // cells; fewer foot points give no foot plane (ours)
-  int min_leg_cells = 30;   // cells; fewer leg points give no cylinder (ours)
+  int min_foot_cells = 20;             // cells; fewer foot points give no foot plane (ours)
+  int min_leg_cells = 30;              // cells; fewer leg points give no cylinder (ours)
 
   // --- IV: Kalman filter, one per side ---
   double accel_psd = 60.0;         // m^2/s^3; white-acceleration density of the eq. 24 model (ours)

@@ -43,7 +43,9 @@ struct SceneScore {
   int visible[2] = {0, 0};
   int estimated[2] = {0, 0};
   std::vector<double> toe_mm, ankle_mm, elevation_deg, bearing_deg;
-  int outlier_frames_rejected = 0;
+  int corrupt_sides_followed = 0;  // sides whose filter took the corrupted frame's measurement
+  int corrupt_sides_measured = 0;  // sides that measured something in it
+  double corrupt_toe_mm = 0;       // worst toe error in the corrupted frame
 };
 
 // The foot counts as visible when its toe and ankle surfaces are seen.
@@ -52,7 +54,20 @@ SceneScore run_scene(const std::vector<std::string>& sets, int frames, int corru
       std::string(GAITBENCH_SOURCE_DIR) + "/scenes/rollator_kinect_feet.yaml", sets);
   sim::Simulator simulator(std::move(scene));
   const sim::DepthSensorInfo& info = simulator.depth_sensors().at(0);
-  LegsFeetKinectTracker tracker;
+  // LFK_PARAMS="key=value,key=value" tries other parameters by hand (not used by ctest).
+  LegsFeetKinectParams params;
+  if (const char* env = std::getenv("LFK_PARAMS")) {
+    std::string list = env;
+    size_t pos = 0;
+    while (pos < list.size()) {
+      const size_t end = std::min(list.find(',', pos), list.size());
+      const std::string kv = list.substr(pos, end - pos);
+      const size_t eq = kv.find('=');
+      if (eq != std::string::npos) set_param(params, kv.substr(0, eq), kv.substr(eq + 1));
+      pos = end + 1;
+    }
+  }
+  LegsFeetKinectTracker tracker(params);
   sim::DepthFrame frame;
   SceneScore score;
   const int toe[2] = {static_cast<int>(sim::Joint::kToeL), static_cast<int>(sim::Joint::kToeR)};
@@ -66,9 +81,9 @@ SceneScore run_scene(const std::vector<std::string>& sets, int frames, int corru
     if (!simulator.depth_frame_time(0, f)) continue;  // dropped before the host
     simulator.render_depth_frame(0, f, frame);
     if (f == corrupt_frame) {
-      // A corrupted image: every reading shifted 25 cm back (a wrong disparity offset).
+      // A corrupted image: every reading shifted 15 cm back (a wrong disparity offset).
       for (size_t i = 0; i < frame.depth_mm.size(); ++i)
-        if (frame.depth_mm.data()[i] != 0) frame.depth_mm.data()[i] += 250;
+        if (frame.depth_mm.data()[i] != 0) frame.depth_mm.data()[i] += 150;
     }
     FrameSet fs;
     fs.stamp = frame.stamp;
@@ -76,10 +91,12 @@ SceneScore run_scene(const std::vector<std::string>& sets, int frames, int corru
     const Estimate e = tracker.process(fs);
     if (f == corrupt_frame) {
       const auto& d = tracker.diagnostics();
-      for (int s = 0; s < 2; ++s)
-        if (d.side[static_cast<size_t>(s)].measured &&
-            d.side[static_cast<size_t>(s)].update.accepted_count() == 0)
-          ++score.outlier_frames_rejected;
+      for (int s = 0; s < 2; ++s) {
+        const auto& sd = d.side[static_cast<size_t>(s)];
+        if (!sd.measured) continue;
+        ++score.corrupt_sides_measured;
+        if (sd.update.accepted_count() > 0) ++score.corrupt_sides_followed;
+      }
     }
     ++score.frames;
     if (std::getenv("LFK_DEBUG") != nullptr) {
@@ -114,6 +131,11 @@ SceneScore run_scene(const std::vector<std::string>& sets, int frames, int corru
       const auto& ae = e.joints[static_cast<size_t>(ankle[s])];
       if (!te || !ae) continue;
       ++score.estimated[s];
+      if (f == corrupt_frame) {
+        score.corrupt_toe_mm =
+            std::max(score.corrupt_toe_mm,
+                     1000 * (te->p_RJ - frame.p_RJ[static_cast<size_t>(toe[s])]).norm());
+      }
       score.toe_mm.push_back(1000 * (te->p_RJ - frame.p_RJ[static_cast<size_t>(toe[s])]).norm());
       score.ankle_mm.push_back(1000 *
                                (ae->p_RJ - frame.p_RJ[static_cast<size_t>(ankle[s])]).norm());
@@ -152,11 +174,36 @@ void print(const char* label, const SceneScore& s) {
       percentile(s.bearing_deg, 0.5), percentile(s.bearing_deg, 0.9));
 }
 
+// The issue's bar is foot elevation within 5 deg in >= 90 % of the frames where the foot is seen;
+// the figures printed are the ones the README reports. Bounds sit a little outside what was
+// measured (the sequence is deterministic: seed 1, noise on), so a regression fails them.
 TEST(LegsFeetKinectTrackerTest, TracksFeetOnTheShippedScene) {
   const SceneScore s = run_scene({}, 300);
   print("rollator_kinect_feet", s);
-  ASSERT_GT(s.visible[0] + s.visible[1], 100);
-  EXPECT_GT(s.estimated[0] + s.estimated[1], 0);
+  const int visible = s.visible[0] + s.visible[1];
+  ASSERT_GT(visible, 400);
+  EXPECT_GT(static_cast<double>(s.estimated[0] + s.estimated[1]) / visible, 0.95);
+  EXPECT_LT(percentile(s.toe_mm, 0.5), 20.0);
+  EXPECT_LT(percentile(s.ankle_mm, 0.5), 35.0);
+  EXPECT_LT(percentile(s.elevation_deg, 0.5), 3.0);
+  EXPECT_LT(percentile(s.bearing_deg, 0.5), 5.0);
+  const double share =
+      static_cast<double>(std::count_if(s.elevation_deg.begin(), s.elevation_deg.end(),
+                                        [](double e) { return e < 5.0; })) /
+      static_cast<double>(s.elevation_deg.size());
+  EXPECT_GT(share, 0.85);
+}
+
+// Issue 7: a corrupted depth image (every reading 15 cm too far) is rejected by the filter, not
+// followed: neither side's filter takes a measurement from it, and the toes stay where they were
+// (the fits fail on it and the filter predicts). An 8 cm shift is subtler: one side fits and the
+// gate takes it (see the README), which this test does not claim.
+TEST(LegsFeetKinectTrackerTest, CorruptedFrameIsRejectedNotFollowed) {
+  const SceneScore s = run_scene({}, 105, 100);
+  std::printf("corrupted frame: sides measured %d, followed %d, worst toe error %.1f mm\n",
+              s.corrupt_sides_measured, s.corrupt_sides_followed, s.corrupt_toe_mm);
+  EXPECT_EQ(s.corrupt_sides_followed, 0);
+  EXPECT_LT(s.corrupt_toe_mm, 60.0);
 }
 
 TEST(LegsFeetKinectTrackerTest, IsRegisteredWithItsParameters) {
