@@ -206,6 +206,23 @@ TEST(LegsFeetKinectTrackerTest, CorruptedFrameIsRejectedNotFollowed) {
   EXPECT_LT(s.corrupt_toe_mm, 60.0);
 }
 
+// Issue 7's variations: the subject's height and speed at both ends of their ranges and two
+// patterns, 5 s each. Printed for the README; bounded loosely (the parameters were chosen on the
+// shipped scene only).
+TEST(LegsFeetKinectTrackerTest, HoldsOnVariations) {
+  const std::vector<std::vector<std::string>> variations = {
+      {"subject.height_m=1.55"}, {"subject.height_m=1.95"},       {"motion.speed_mps=0.5"},
+      {"motion.speed_mps=1.1"},  {"motion.pattern=parkinsonian"}, {"motion.pattern=steppage"}};
+  for (const auto& sets : variations) {
+    const SceneScore s = run_scene(sets, 150);
+    print(sets[0].c_str(), s);
+    const int visible = s.visible[0] + s.visible[1];
+    ASSERT_GT(visible, 0) << sets[0];
+    EXPECT_GT(static_cast<double>(s.estimated[0] + s.estimated[1]) / visible, 0.8) << sets[0];
+    EXPECT_LT(percentile(s.elevation_deg, 0.5), 6.0) << sets[0];
+  }
+}
+
 TEST(LegsFeetKinectTrackerTest, IsRegisteredWithItsParameters) {
   TrackerRegistry registry;
   register_builtin_trackers(registry);
