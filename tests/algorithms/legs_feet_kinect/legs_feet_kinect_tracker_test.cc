@@ -15,6 +15,7 @@
 #include "algorithms/tracker_registry.h"
 #include "sim/body/skeleton.h"
 #include "sim/core/errors.h"
+#include "sim/motion/joint_angles.h"
 #include "sim/scene/scene_loader.h"
 #include "sim/scene/simulator.h"
 
@@ -43,6 +44,7 @@ struct SceneScore {
   int visible[2] = {0, 0};
   int estimated[2] = {0, 0};
   std::vector<double> toe_mm, ankle_mm, elevation_deg, bearing_deg;
+  std::vector<double> ankle_angle_signed_deg;  // estimate - truth (ankle_dorsiflexion)
   int corrupt_sides_followed = 0;  // sides whose filter took the corrupted frame's measurement
   int corrupt_sides_measured = 0;  // sides that measured something in it
   double corrupt_toe_mm = 0;       // worst toe error in the corrupted frame
@@ -76,6 +78,9 @@ SceneScore run_scene(const std::vector<std::string>& sets, int frames, int corru
   const int heel[2] = {static_cast<int>(sim::Joint::kHeelL), static_cast<int>(sim::Joint::kHeelR)};
   const char* elev[2] = {"foot_elevation_l", "foot_elevation_r"};
   const char* bear[2] = {"foot_bearing_l", "foot_bearing_r"};
+  const char* dorsi[2] = {"ankle_dorsiflexion_l", "ankle_dorsiflexion_r"};
+  sim::MotionState state;
+  sim::JointAngles truth_angles{};
   const int n = std::min<int>(frames, static_cast<int>(info.frame_count));
   for (int f = 0; f < n; ++f) {
     if (!simulator.depth_frame_time(0, f)) continue;  // dropped before the host
@@ -99,6 +104,8 @@ SceneScore run_scene(const std::vector<std::string>& sets, int frames, int corru
       }
     }
     ++score.frames;
+    simulator.motion_at(frame.stamp, state);
+    sim::compute_joint_angles(state.body, state.X_WR, truth_angles);
     if (std::getenv("LFK_DEBUG") != nullptr) {
       const auto& d = tracker.diagnostics();
       for (int s = 0; s < 2; ++s) {
@@ -148,6 +155,11 @@ SceneScore run_scene(const std::vector<std::string>& sets, int frames, int corru
       if (found) score.elevation_deg.push_back(std::abs(el - el_true) * 180 / M_PI);
       const double be = angle_of(e, bear[s], found);
       if (found) score.bearing_deg.push_back(std::abs(be - be_true) * 180 / M_PI);
+      const double da = angle_of(e, dorsi[s], found);
+      if (found) {
+        const double t = truth_angles[static_cast<size_t>(sim::angle_index(dorsi[s]))];
+        score.ankle_angle_signed_deg.push_back((da - t) * 180 / M_PI);
+      }
     }
   }
   return score;
@@ -172,6 +184,22 @@ void print(const char* label, const SceneScore& s) {
       percentile(s.ankle_mm, 0.9), percentile(s.elevation_deg, 0.5),
       percentile(s.elevation_deg, 0.9), share_below(s.elevation_deg, 5.0),
       percentile(s.bearing_deg, 0.5), percentile(s.bearing_deg, 0.9));
+  // The tracker's ankle angle is the shank axis against the ankle-to-toe line; the truth's foot
+  // frame differs by a constant, so the bias and the spread about it are both shown.
+  const auto& a = s.ankle_angle_signed_deg;
+  if (!a.empty()) {
+    double mean = 0;
+    for (double v : a) mean += v;
+    mean /= static_cast<double>(a.size());
+    std::vector<double> dev, abs_err;
+    for (double v : a) {
+      dev.push_back(std::abs(v - mean));
+      abs_err.push_back(std::abs(v));
+    }
+    std::printf(
+        "  ankle angle deg: bias %.1f, |error| median %.1f, |error - bias| median %.1f p90 %.1f\n",
+        mean, percentile(abs_err, 0.5), percentile(dev, 0.5), percentile(dev, 0.9));
+  }
 }
 
 // The bar is foot elevation within 5 deg in >= 90 % of the frames where the foot is seen;
