@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "algorithms/legs_feet_kinect/legs_feet_kinect_tracker.h"
 #include "algorithms/reference/oracle.h"
 #include "algorithms/reference/perturbed_oracle.h"
 #include "sim/core/errors.h"
@@ -57,6 +58,7 @@ std::unique_ptr<Tracker> TrackerRegistry::create(const TrackerSpec& spec) const 
 void register_builtin_trackers(TrackerRegistry& registry) {
   registry.add(oracle_info());
   registry.add(perturbed_oracle_info());
+  registry.add(legs_feet_kinect::tracker_info());
 }
 
 }  // namespace gaitbench::algorithms

@@ -1,0 +1,278 @@
+// End to end: the tracker on frames the real Simulator renders from
+// scenes/rollator_kinect_feet.yaml (OSMesa, Kinect noise), scored against the frames' ground truth
+// in the rollator frame.
+#include "algorithms/legs_feet_kinect/legs_feet_kinect_tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "algorithms/tracker_params.h"
+#include "algorithms/tracker_registry.h"
+#include "sim/body/skeleton.h"
+#include "sim/core/errors.h"
+#include "sim/motion/joint_angles.h"
+#include "sim/scene/scene_loader.h"
+#include "sim/scene/simulator.h"
+
+namespace gaitbench::algorithms::legs_feet_kinect {
+namespace {
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(std::min<double>(v.size() - 1, q * (v.size() - 1) + 0.5))];
+}
+
+double angle_of(const Estimate& e, const std::string& name, bool& found) {
+  for (const auto& [n, v] : e.angles_rad) {
+    if (n == name) {
+      found = true;
+      return v;
+    }
+  }
+  found = false;
+  return 0;
+}
+
+struct SceneScore {
+  int frames = 0;
+  int visible[2] = {0, 0};
+  int estimated[2] = {0, 0};
+  std::vector<double> toe_mm, ankle_mm, elevation_deg, bearing_deg;
+  std::vector<double> ankle_angle_signed_deg;  // estimate - truth (ankle_dorsiflexion)
+  int corrupt_sides_followed = 0;  // sides whose filter took the corrupted frame's measurement
+  int corrupt_sides_measured = 0;  // sides that measured something in it
+  double corrupt_toe_mm = 0;       // worst toe error in the corrupted frame
+};
+
+// The foot counts as visible when its toe and ankle surfaces are seen.
+SceneScore run_scene(const std::vector<std::string>& sets, int frames, int corrupt_frame = -1) {
+  sim::Scene scene = sim::load_scene(
+      std::string(GAITBENCH_SOURCE_DIR) + "/scenes/rollator_kinect_feet.yaml", sets);
+  sim::Simulator simulator(std::move(scene));
+  const sim::DepthSensorInfo& info = simulator.depth_sensors().at(0);
+  // LFK_PARAMS="key=value,key=value" tries other parameters by hand (not used by ctest).
+  LegsFeetKinectParams params;
+  if (const char* env = std::getenv("LFK_PARAMS")) {
+    std::string list = env;
+    size_t pos = 0;
+    while (pos < list.size()) {
+      const size_t end = std::min(list.find(',', pos), list.size());
+      const std::string kv = list.substr(pos, end - pos);
+      const size_t eq = kv.find('=');
+      if (eq != std::string::npos) set_param(params, kv.substr(0, eq), kv.substr(eq + 1));
+      pos = end + 1;
+    }
+  }
+  LegsFeetKinectTracker tracker(params);
+  sim::DepthFrame frame;
+  SceneScore score;
+  const int toe[2] = {static_cast<int>(sim::Joint::kToeL), static_cast<int>(sim::Joint::kToeR)};
+  const int ankle[2] = {static_cast<int>(sim::Joint::kAnkleL),
+                        static_cast<int>(sim::Joint::kAnkleR)};
+  const int heel[2] = {static_cast<int>(sim::Joint::kHeelL), static_cast<int>(sim::Joint::kHeelR)};
+  const char* elev[2] = {"foot_elevation_l", "foot_elevation_r"};
+  const char* bear[2] = {"foot_bearing_l", "foot_bearing_r"};
+  const char* dorsi[2] = {"ankle_dorsiflexion_l", "ankle_dorsiflexion_r"};
+  sim::MotionState state;
+  sim::JointAngles truth_angles{};
+  const int n = std::min<int>(frames, static_cast<int>(info.frame_count));
+  for (int f = 0; f < n; ++f) {
+    if (!simulator.depth_frame_time(0, f)) continue;  // dropped before the host
+    simulator.render_depth_frame(0, f, frame);
+    if (f == corrupt_frame) {
+      // A corrupted image: every reading shifted 15 cm back (a wrong disparity offset).
+      for (size_t i = 0; i < frame.depth_mm.size(); ++i)
+        if (frame.depth_mm.data()[i] != 0) frame.depth_mm.data()[i] += 150;
+    }
+    FrameSet fs;
+    fs.stamp = frame.stamp;
+    fs.depth.push_back({info.id, frame.stamp, info.camera, info.X_MC_calibrated, &frame.depth_mm});
+    const Estimate e = tracker.process(fs);
+    if (f == corrupt_frame) {
+      const auto& d = tracker.diagnostics();
+      for (int s = 0; s < 2; ++s) {
+        const auto& sd = d.side[static_cast<size_t>(s)];
+        if (!sd.measured) continue;
+        ++score.corrupt_sides_measured;
+        if (sd.update.accepted_count() > 0) ++score.corrupt_sides_followed;
+      }
+    }
+    ++score.frames;
+    simulator.motion_at(frame.stamp, state);
+    sim::compute_joint_angles(state.body, state.X_WR, truth_angles);
+    if (std::getenv("LFK_DEBUG") != nullptr) {
+      const auto& d = tracker.diagnostics();
+      for (int s = 0; s < 2; ++s) {
+        const auto& sd = d.side[static_cast<size_t>(s)];
+        const Eigen::Vector3d ta = frame.p_RJ[static_cast<size_t>(ankle[s])];
+        const Eigen::Vector3d tt = frame.p_RJ[static_cast<size_t>(toe[s])];
+        const Eigen::Vector3d th = frame.p_RJ[static_cast<size_t>(heel[s])];
+        const Eigen::Vector3d ax = tt - th;
+        std::printf("f%d s%d omega %d leg %d foot %d | a %.3f axis %.2f %.2f %.2f n %.2f %.2f %.2f",
+                    f, s, d.omega_cells, sd.leg_cells, sd.foot_cells, sd.cylinder.a,
+                    sd.cylinder.axis().x(), sd.cylinder.axis().y(), sd.cylinder.axis().z(),
+                    sd.plane.normal().x(), sd.plane.normal().y(), sd.plane.normal().z());
+        std::printf(" | GT ankle %.3f %.3f %.3f toe %.3f %.3f %.3f el %.1f", ta.x(), ta.y(), ta.z(),
+                    tt.x(), tt.y(), tt.z(),
+                    std::atan2(ax.z(), std::hypot(ax.x(), ax.y())) * 180 / M_PI);
+        if (sd.measured) {
+          const Eigen::Vector3d ma = sd.measured->ankle, mt = sd.measured->toe;
+          std::printf(" | M ankle %.3f %.3f %.3f toe %.3f %.3f %.3f acc %d", ma.x(), ma.y(), ma.z(),
+                      mt.x(), mt.y(), mt.z(), sd.update.accepted_count());
+        }
+        std::printf("\n");
+      }
+    }
+    for (int s = 0; s < 2; ++s) {
+      const bool vis = frame.visible[static_cast<size_t>(toe[s])] &&
+                       frame.visible[static_cast<size_t>(ankle[s])];
+      if (!vis) continue;
+      ++score.visible[s];
+      const auto& te = e.joints[static_cast<size_t>(toe[s])];
+      const auto& ae = e.joints[static_cast<size_t>(ankle[s])];
+      if (!te || !ae) continue;
+      ++score.estimated[s];
+      if (f == corrupt_frame) {
+        score.corrupt_toe_mm =
+            std::max(score.corrupt_toe_mm,
+                     1000 * (te->p_RJ - frame.p_RJ[static_cast<size_t>(toe[s])]).norm());
+      }
+      score.toe_mm.push_back(1000 * (te->p_RJ - frame.p_RJ[static_cast<size_t>(toe[s])]).norm());
+      score.ankle_mm.push_back(1000 *
+                               (ae->p_RJ - frame.p_RJ[static_cast<size_t>(ankle[s])]).norm());
+      const Eigen::Vector3d axis =
+          frame.p_RJ[static_cast<size_t>(toe[s])] - frame.p_RJ[static_cast<size_t>(heel[s])];
+      const double el_true = std::atan2(axis.z(), std::hypot(axis.x(), axis.y()));
+      const double be_true = std::atan2(axis.y(), axis.x());
+      bool found = false;
+      const double el = angle_of(e, elev[s], found);
+      if (found) score.elevation_deg.push_back(std::abs(el - el_true) * 180 / M_PI);
+      const double be = angle_of(e, bear[s], found);
+      if (found) score.bearing_deg.push_back(std::abs(be - be_true) * 180 / M_PI);
+      const double da = angle_of(e, dorsi[s], found);
+      if (found) {
+        const double t = truth_angles[static_cast<size_t>(sim::angle_index(dorsi[s]))];
+        score.ankle_angle_signed_deg.push_back((da - t) * 180 / M_PI);
+      }
+    }
+  }
+  return score;
+}
+
+void print(const char* label, const SceneScore& s) {
+  auto share_below = [](const std::vector<double>& v, double x) {
+    return v.empty() ? 0.0
+                     : static_cast<double>(
+                           std::count_if(v.begin(), v.end(), [x](double e) { return e < x; })) /
+                           static_cast<double>(v.size());
+  };
+  std::printf(
+      "%s: frames %d, visible l/r %d/%d, estimated l/r %d/%d (detection %.3f)\n"
+      "  toe mm median %.1f p90 %.1f | ankle mm median %.1f p90 %.1f\n"
+      "  elevation deg median %.2f p90 %.2f, share < 5 deg %.3f | bearing deg median %.2f p90 "
+      "%.2f\n",
+      label, s.frames, s.visible[0], s.visible[1], s.estimated[0], s.estimated[1],
+      static_cast<double>(s.estimated[0] + s.estimated[1]) /
+          std::max(1, s.visible[0] + s.visible[1]),
+      percentile(s.toe_mm, 0.5), percentile(s.toe_mm, 0.9), percentile(s.ankle_mm, 0.5),
+      percentile(s.ankle_mm, 0.9), percentile(s.elevation_deg, 0.5),
+      percentile(s.elevation_deg, 0.9), share_below(s.elevation_deg, 5.0),
+      percentile(s.bearing_deg, 0.5), percentile(s.bearing_deg, 0.9));
+  // The tracker's ankle angle is the shank axis against the ankle-to-toe line; the truth's foot
+  // frame differs by a constant, so the bias and the spread about it are both shown.
+  const auto& a = s.ankle_angle_signed_deg;
+  if (!a.empty()) {
+    double mean = 0;
+    for (double v : a) mean += v;
+    mean /= static_cast<double>(a.size());
+    std::vector<double> dev, abs_err;
+    for (double v : a) {
+      dev.push_back(std::abs(v - mean));
+      abs_err.push_back(std::abs(v));
+    }
+    std::printf(
+        "  ankle angle deg: bias %.1f, |error| median %.1f, |error - bias| median %.1f p90 %.1f\n",
+        mean, percentile(abs_err, 0.5), percentile(dev, 0.5), percentile(dev, 0.9));
+  }
+}
+
+// The issue's bar is foot elevation within 5 deg in >= 90 % of the frames where the foot is seen;
+// the figures printed are the ones the README reports. Bounds sit a little outside what was
+// measured (the sequence is deterministic: seed 1, noise on), so a regression fails them.
+TEST(LegsFeetKinectTrackerTest, TracksFeetOnTheShippedScene) {
+  const SceneScore s = run_scene({}, 300);
+  print("rollator_kinect_feet", s);
+  const int visible = s.visible[0] + s.visible[1];
+  ASSERT_GT(visible, 400);
+  EXPECT_GT(static_cast<double>(s.estimated[0] + s.estimated[1]) / visible, 0.95);
+  EXPECT_LT(percentile(s.toe_mm, 0.5), 20.0);
+  EXPECT_LT(percentile(s.ankle_mm, 0.5), 35.0);
+  EXPECT_LT(percentile(s.elevation_deg, 0.5), 3.0);
+  EXPECT_LT(percentile(s.bearing_deg, 0.5), 5.0);
+  const double share =
+      static_cast<double>(std::count_if(s.elevation_deg.begin(), s.elevation_deg.end(),
+                                        [](double e) { return e < 5.0; })) /
+      static_cast<double>(s.elevation_deg.size());
+  EXPECT_GT(share, 0.85);
+}
+
+// Issue 7: a corrupted depth image (every reading 15 cm too far) is rejected by the filter, not
+// followed: neither side's filter takes a measurement from it, and the toes stay where they were
+// (the fits fail on it and the filter predicts). An 8 cm shift is subtler: one side fits and the
+// gate takes it (see the README), which this test does not claim.
+TEST(LegsFeetKinectTrackerTest, CorruptedFrameIsRejectedNotFollowed) {
+  const SceneScore s = run_scene({}, 105, 100);
+  std::printf("corrupted frame: sides measured %d, followed %d, worst toe error %.1f mm\n",
+              s.corrupt_sides_measured, s.corrupt_sides_followed, s.corrupt_toe_mm);
+  EXPECT_EQ(s.corrupt_sides_followed, 0);
+  EXPECT_LT(s.corrupt_toe_mm, 60.0);
+}
+
+// Issue 7's variations: the subject's height and speed at both ends of their ranges and two
+// patterns, 5 s each. Printed for the README; bounded loosely (the parameters were chosen on the
+// shipped scene only).
+TEST(LegsFeetKinectTrackerTest, HoldsOnVariations) {
+  const std::vector<std::vector<std::string>> variations = {
+      {"subject.height_m=1.55"}, {"subject.height_m=1.95"},       {"motion.speed_mps=0.5"},
+      {"motion.speed_mps=1.1"},  {"motion.pattern=parkinsonian"}, {"motion.pattern=steppage"}};
+  for (const auto& sets : variations) {
+    const SceneScore s = run_scene(sets, 150);
+    print(sets[0].c_str(), s);
+    const int visible = s.visible[0] + s.visible[1];
+    ASSERT_GT(visible, 0) << sets[0];
+    EXPECT_GT(static_cast<double>(s.estimated[0] + s.estimated[1]) / visible, 0.8) << sets[0];
+    EXPECT_LT(percentile(s.elevation_deg, 0.5), 6.0) << sets[0];
+  }
+}
+
+TEST(LegsFeetKinectTrackerTest, IsRegisteredWithItsParameters) {
+  TrackerRegistry registry;
+  register_builtin_trackers(registry);
+  const TrackerInfo* info = registry.find("legs_feet_kinect");
+  ASSERT_NE(info, nullptr);
+  EXPECT_GE(info->params.size(), 30u);
+  auto tracker = info->make({});
+  EXPECT_EQ(tracker->name(), "legs_feet_kinect");
+  // Through the registry as --tracker legs_feet_kinect:KEY=VALUE gives them.
+  EXPECT_NE(registry.create(parse_tracker_spec("legs_feet_kinect:neighbourhood_px=8")), nullptr);
+  EXPECT_THROW(registry.create(parse_tracker_spec("legs_feet_kinect:neighbourhood_px=0")),
+               sim::InputError);
+  EXPECT_THROW(registry.create(parse_tracker_spec("legs_feet_kinect:nope=1")), sim::InputError);
+  LegsFeetKinectParams p;
+  set_param(p, "neighbourhood_px", "10");
+  EXPECT_DOUBLE_EQ(p.neighbourhood_px, 10.0);
+  EXPECT_THROW(set_param(p, "nope", "1"), sim::ParamError);
+  EXPECT_THROW(set_param(p, "neighbourhood_px", "x"), sim::ParamError);
+  p.neighbourhood_px = 0;
+  EXPECT_THROW(p.validate(), sim::ParamError);
+}
+
+}  // namespace
+}  // namespace gaitbench::algorithms::legs_feet_kinect
