@@ -265,7 +265,7 @@ void write_estimates_csv(const fs::path& path, const std::vector<EstimateRow>& r
     for (size_t a = 0; a < angle_used.size(); ++a) {
       if (!angle_used[a]) continue;
       if (row->angles_deg[a]) {
-        csv.number(*row->angles_deg[a], 4);
+        csv.number(*row->angles_deg[a], 6);
       } else {
         csv.text("");
       }

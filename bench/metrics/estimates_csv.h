@@ -22,7 +22,8 @@ std::vector<sim::GaitEvent> read_events_csv(const std::filesystem::path& path,
                                             const std::string& name = "");
 
 // Writes the joints and angles any row estimated (columns in CONTRACTS.md order), t_s with 9
-// decimals, positions with 6, angles with 4; atomic. Throws sim::RuntimeFailure on a write error.
+// decimals, positions with 6 (a micrometre), angles with 6; atomic. Throws sim::RuntimeFailure on a
+// write error.
 void write_estimates_csv(const std::filesystem::path& path, const std::vector<EstimateRow>& rows);
 void write_events_csv(const std::filesystem::path& path, const std::vector<sim::GaitEvent>& events);
 

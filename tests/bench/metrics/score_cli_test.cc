@@ -1,0 +1,110 @@
+// `gaitbench score` and `gaitbench compare` through the real program on a generated dataset.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "../../datasets/test_dir.h"
+#include "datasets/csv_reader.h"
+#include "datasets/dataset_reader.h"
+#include "datasets/generate.h"
+#include "sim/scene/scene_loader.h"
+
+namespace gaitbench::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using gaitbench::testing::TestDir;
+
+struct Result {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Result run(const TestDir& dir, const std::string& args) {
+  const std::string command = std::string(GAITBENCH_BINARY) + " " + args + " >" +
+                              (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "stdout"),
+          slurp(dir / "stderr")};
+}
+
+// estimates.csv with the truth of frames.csv: t_s and every joint's _x/_y/_z.
+void write_truth_estimates(const fs::path& frames_csv, const fs::path& out,
+                           const std::string& rename_from = "", const std::string& rename_to = "") {
+  const auto table = datasets::CsvTable::read(frames_csv, "frames.csv");
+  std::vector<size_t> cols;
+  std::ofstream o(out);
+  bool first = true;
+  for (size_t c = 0; c < table.header().size(); ++c) {
+    const std::string& h = table.header()[c];
+    if (h == "frame" || h == "file" || h.ends_with("_vis")) continue;
+    cols.push_back(c);
+    o << (first ? "" : ",") << (h == rename_from ? rename_to : h);
+    first = false;
+  }
+  o << "\n";
+  for (size_t r = 0; r < table.rows(); ++r) {
+    for (size_t k = 0; k < cols.size(); ++k) o << (k ? "," : "") << table.text(r, cols[k]);
+    o << "\n";
+  }
+}
+
+TEST(ScoreCliTest, TruthScoresZeroAndARenamedColumnExitsTwo) {
+  TestDir dir;
+  datasets::GenerateOptions options;
+  options.out = dir / "seq";
+  options.frames = 12;
+  datasets::generate_dataset(
+      sim::load_scene(std::string(GAITBENCH_SOURCE_DIR) + "/scenes/rollator_kinect_feet.yaml"),
+      options);
+  const datasets::DatasetReader reader(dir / "seq");
+  const std::string sensor = reader.sensors().front().id;
+  const fs::path frames_csv = reader.sensor_dir(sensor) / "frames.csv";
+  write_truth_estimates(frames_csv, dir / "est.csv");
+  const std::string seq = (dir / "seq").string();
+  Result r = run(dir, "score --dataset " + seq + " --estimates " + (dir / "est.csv").string() +
+                          " --out " + (dir / "res").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("MPJPE 0.0 mm"), std::string::npos) << r.out;
+  std::ifstream in(dir / "res/results.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["mpjpe_mm"].get<double>(), 0.0);
+  EXPECT_EQ(j["frames"]["total"].get<int>(), 12);
+  EXPECT_EQ(j["frames"]["detection_rate"].get<double>(), 1.0);
+  EXPECT_EQ(j["sensor"], sensor);
+  for (const char* key : {"tracker", "scene", "seed", "gaitbench_version", "joints", "pa_mpjpe_mm",
+                          "pck", "angles", "gait", "events", "latency_ms", "budget_ms"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_TRUE(fs::exists(dir / "res/truth.csv"));
+
+  // compare: identical results are ok (exit 0).
+  r = run(dir, "compare " + (dir / "res/results.json").string() + " " +
+                   (dir / "res/results.json").string());
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+
+  write_truth_estimates(frames_csv, dir / "bad.csv", "knee_l_x", "knee_left_x");
+  r = run(dir, "score --dataset " + seq + " --estimates " + (dir / "bad.csv").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.csv:1: column 'knee_left_x': unknown"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+
+  r = run(dir, "score --dataset " + (dir / "nowhere").string() + " --estimates " +
+                   (dir / "est.csv").string());
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace gaitbench::bench
