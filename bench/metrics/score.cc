@@ -43,6 +43,17 @@ int side_of_angle(std::string_view name) {
   return -1;
 }
 
+// Fixed decimals ("%.*f"); decimals < 0: shortest ("%g").
+std::string fmt(int decimals, double v) {
+  char buf[64];
+  if (decimals < 0) {
+    std::snprintf(buf, sizeof buf, "%g", v);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  }
+  return buf;
+}
+
 // Where each estimate row falls among the truth frames.
 std::vector<int> match_rows_to_frames(const TrackerRun& run, const ScoreOptions& options) {
   const auto& frames = run.truth.frames;
@@ -68,7 +79,7 @@ std::vector<int> match_rows_to_frames(const TrackerRun& run, const ScoreOptions&
     if (best_gap > tol_ns) {
       throw sim::InputError(row + " is no frame time of sensor " + run.truth.sensor_id +
                             " (nearest " + frames[static_cast<size_t>(best)].stamp.str() +
-                            ", tolerance " + std::to_string(options.frame_time_tolerance_s * 1e3) +
+                            ", tolerance " + fmt(-1, options.frame_time_tolerance_s * 1e3) +
                             " ms)");
     }
     if (frame_row[static_cast<size_t>(best)] >= 0) {
@@ -157,17 +168,6 @@ void fill_latency(const TrackerRun& run, ScoreReport& report) {
   l.max = ms.empty() ? kNaN : ms.back();
   report.budget_ms = run.budget_ms;
   report.budget_met = ms.empty() || run.budget_ms <= 0.0 || l.p95 <= run.budget_ms;
-}
-
-// Fixed decimals ("%.*f"); decimals < 0: shortest ("%g").
-std::string fmt(int decimals, double v) {
-  char buf[64];
-  if (decimals < 0) {
-    std::snprintf(buf, sizeof buf, "%g", v);
-  } else {
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  }
-  return buf;
 }
 
 }  // namespace
@@ -281,7 +281,16 @@ Agreement agreement(const std::vector<double>& truth, const std::vector<double>&
   const double msc = ssc / (k - 1.0);
   const double mse = sse / ((nd - 1.0) * (k - 1.0));
   const double denom = msr + (k - 1.0) * mse + k * (msc - mse) / nd;
-  a.icc = denom > 0.0 ? (msr - mse) / denom : (sst == 0.0 ? 1.0 : kNaN);
+  // Values that do not vary (a synthetic subject's identical strides) leave the ICC to rounding:
+  // 1 when the two agree to a millionth, else undefined.
+  const double scale = std::max(std::abs(grand), 1e-12);
+  if (sst <= 1e-12 * scale * scale * nd) {
+    double worst = 0.0;
+    for (double v : d) worst = std::max(worst, std::abs(v));
+    a.icc = worst <= 1e-6 * scale ? 1.0 : kNaN;
+  } else {
+    a.icc = denom > 0.0 ? (msr - mse) / denom : kNaN;
+  }
   return a;
 }
 
