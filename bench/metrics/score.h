@@ -147,7 +147,12 @@ struct ScoreReport {
 
   std::map<std::string, AngleScore> angles;  // angles the tracker estimated at least once
 
-  // Gait parameters from the tracker's events or, without them, by the Zeni method.
+  // Gait parameters from the tracker's events or, without them, by the Zeni method. Each true
+  // stride (gt/strides.csv) is matched to the tracker's stride of the same foot whose heel strike
+  // is nearest (within stride_match_tolerance_s). stride_time_s and cadence_spm are compared with
+  // gt/strides.csv; step_length_m and step_width_m are the x and |y| distance of the two ankles at
+  // the heel strike in the rollator frame, the same estimator on truth (at the true heel strike)
+  // and estimate (at the tracker's), so a perfect tracker with the true events scores zero.
   std::string gait_source;  // "events" | "zeni" | "none"
   std::string gait_note;    // how they were found (Zeni: relative to pelvis or rollator origin)
   std::map<std::string, GaitParamScore> gait;  // kGaitParamNames
