@@ -22,6 +22,8 @@ inline std::vector<CanonicalRun> canonical_runs() {
       {"oracle", "rollator_kinect_feet_3s", "rollator_kinect_feet", 3.0, "oracle"},
       {"perturbed_oracle", "rollator_kinect_feet_3s", "rollator_kinect_feet", 3.0,
        "perturbed_oracle:sigma_m=0.02,bias_m=0.01,dropout=0.1,delay_s=0.05"},
+      {"legs_feet_kinect", "rollator_kinect_feet_3s", "rollator_kinect_feet", 3.0,
+       "legs_feet_kinect"},
   };
 }
 
