@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <string_view>
 
 #include "datasets/file_util.h"
 #include "sim/core/errors.h"
@@ -68,16 +69,19 @@ json results_to_json(const ScoreReport& r) {
                  {"detection_rate", num(r.detection_rate)}};
   json joints = json::object();
   for (const auto& [name, s] : r.joints) {
-    joints[name] = {{"n", s.n},
-                    {"mean_mm", num(s.error_mm.mean)},
-                    {"std_mm", num(s.error_mm.std)},
-                    {"rmse_mm", num(s.error_mm.rmse)},
-                    {"median_mm", num(s.error_mm.median)},
-                    {"p95_mm", num(s.error_mm.p95)},
-                    {"max_mm", num(s.error_mm.max)},
-                    {"expected", s.expected},
-                    {"estimated", s.estimated},
-                    {"detection_rate", num(s.detection_rate)}};
+    joints[name] = {
+        {"n", s.n},
+        {"mean_mm", num(s.error_mm.mean)},
+        {"std_mm", num(s.error_mm.std)},
+        {"rmse_mm", num(s.error_mm.rmse)},
+        {"median_mm", num(s.error_mm.median)},
+        {"p95_mm", num(s.error_mm.p95)},
+        {"max_mm", num(s.error_mm.max)},
+        {"expected", s.expected},
+        {"estimated", s.estimated},
+        {"detection_rate", num(s.detection_rate)},
+        {"axis_bias_mm", {num(s.axis_bias_mm[0]), num(s.axis_bias_mm[1]), num(s.axis_bias_mm[2])}},
+        {"axis_sd_mm", {num(s.axis_sd_mm[0]), num(s.axis_sd_mm[1]), num(s.axis_sd_mm[2])}}};
   }
   j["joints"] = joints;
   j["mpjpe_mm"] = num(r.mpjpe_mm);
@@ -173,6 +177,15 @@ ScoreReport results_from_json(const json& j, const std::string& name) {
       s.expected = v.value("expected", s.n);
       s.estimated = v.value("estimated", s.n);
       s.detection_rate = opt_number(v, "detection_rate");
+      for (const char* key : {"axis_bias_mm", "axis_sd_mm"}) {
+        auto& out = std::string_view(key) == "axis_bias_mm" ? s.axis_bias_mm : s.axis_sd_mm;
+        out.fill(std::nan(""));
+        if (v.contains(key) && v[key].is_array() && v[key].size() == 3) {
+          for (size_t a = 0; a < 3; ++a) {
+            if (v[key][a].is_number()) out[a] = v[key][a].get<double>();
+          }
+        }
+      }
       r.joints[jn] = s;
     }
     r.mpjpe_mm = rd.number(j, "mpjpe_mm", "");

@@ -420,6 +420,8 @@ ScoreReport score(const TrackerRun& run, const ScoreOptions& options) {
 
   // --- Joints ---
   std::array<std::vector<double>, sim::kJointCount> joint_errors;
+  // Per joint and axis: sum and sum of squares of the signed error, mm.
+  std::array<std::array<double, 6>, sim::kJointCount> axis_sums{};
   std::array<int, sim::kJointCount> expected{}, estimated{};
   std::vector<double> all_errors, pa_errors;
   std::vector<Eigen::Vector3d> est_pts, true_pts;
@@ -440,6 +442,11 @@ ScoreReport score(const TrackerRun& run, const ScoreOptions& options) {
       ++expected[j];
       if (row == nullptr || !row->p_RJ[j]) continue;
       ++estimated[j];
+      const Eigen::Vector3d d_mm = 1000.0 * (*row->p_RJ[j] - tf.p_RJ[j]);
+      for (int a = 0; a < 3; ++a) {
+        axis_sums[j][static_cast<size_t>(a)] += d_mm[a];
+        axis_sums[j][static_cast<size_t>(3 + a)] += d_mm[a] * d_mm[a];
+      }
       const double e = sim::m_to_mm((*row->p_RJ[j] - tf.p_RJ[j]).norm());
       joint_errors[j].push_back(e);
       all_errors.push_back(e);
@@ -465,6 +472,14 @@ ScoreReport score(const TrackerRun& run, const ScoreOptions& options) {
     js.error_mm = error_stats(joint_errors[j]);
     js.n = js.error_mm.n;
     js.detection_rate = expected[j] > 0 ? static_cast<double>(estimated[j]) / expected[j] : kNaN;
+    for (size_t a = 0; a < 3; ++a) {
+      const double n = static_cast<double>(js.n);
+      js.axis_bias_mm[a] = js.n > 0 ? axis_sums[j][a] / n : kNaN;
+      js.axis_sd_mm[a] = js.n > 0
+                             ? std::sqrt(std::max(0.0, axis_sums[j][3 + a] / n -
+                                                           js.axis_bias_mm[a] * js.axis_bias_mm[a]))
+                             : kNaN;
+    }
     report.joints[std::string(sim::joint_name(static_cast<sim::Joint>(j)))] = js;
   }
   report.detection_rate =

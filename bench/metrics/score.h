@@ -59,6 +59,11 @@ struct JointScore {
   int estimated = 0;            // of those, frames with an estimate
   ErrorStats error_mm;          // Euclidean error, mm
   double detection_rate = 0.0;  // estimated / expected
+  // The signed error estimate - truth per rollator axis (x forward, y left, z up), mm: its mean
+  // and population SD (seed 000's ankle-height error is the z of the ankle; seed 002 reports
+  // per-joint mean and SD).
+  std::array<double, 3> axis_bias_mm{};
+  std::array<double, 3> axis_sd_mm{};
 };
 
 // Per gait cycle figures of one angle (seed 003's MAX/MIN/ROM table).

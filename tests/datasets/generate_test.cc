@@ -81,10 +81,10 @@ TEST(GenerateTest, WritesTheDatasetFormatWithManifestLast) {
   EXPECT_EQ(line_count(segments), 1u + 39u);
   const auto cells = [](const std::string& text, int line) {
     std::istringstream in(text);
-    std::string row;
-    for (int i = 0; i <= line; ++i) std::getline(in, row);
+    std::string wanted;
+    for (int i = 0; i <= line; ++i) std::getline(in, wanted);
     std::vector<std::string> out;
-    std::istringstream r(row);
+    std::istringstream r(wanted);
     for (std::string c; std::getline(r, c, ',');) out.push_back(c);
     return out;
   };

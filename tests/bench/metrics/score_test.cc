@@ -130,6 +130,32 @@ TEST(ScoreTest, ConstantBiasGivesItsSizeAndNoSpread) {
   EXPECT_NEAR(r.joints.at("head").error_mm.rmse, 25.0, 1e-9);
   EXPECT_NEAR(r.pa_mpjpe_mm, 0.0, 1e-6);  // a translation
   EXPECT_EQ(r.pck.at("50mm"), 1.0);
+  // Per axis: all of it on x, behind (the estimate 25 mm back), none on y or z; no spread.
+  const JointScore& ankle = r.joints.at("ankle_l");
+  EXPECT_NEAR(ankle.axis_bias_mm[0], -25.0, 1e-6);
+  EXPECT_NEAR(ankle.axis_bias_mm[1], 0.0, 1e-6);
+  EXPECT_NEAR(ankle.axis_bias_mm[2], 0.0, 1e-6);
+  for (const double sd : ankle.axis_sd_mm) EXPECT_NEAR(sd, 0.0, 1e-4);
+  // And through results.json.
+  const ScoreReport back = results_from_json(results_to_json(r));
+  EXPECT_NEAR(back.joints.at("ankle_l").axis_bias_mm[0], -25.0, 1e-6);
+}
+
+// Gaussian noise of sd sigma on each axis: each axis's SD comes out as sigma, its bias near 0.
+TEST(ScoreTest, PerAxisSpreadIsTheNoisesSigma) {
+  TrackerRun run = synthetic_run(600);
+  sim::RandomStream rng(7, "score_test_axis", 0);
+  for (auto& row : run.estimates.rows) {
+    for (auto& p : row.p_RJ) *p += 0.01 * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+  }
+  const ScoreReport r = score(run);
+  const JointScore& toe = r.joints.at("toe_r");
+  ASSERT_GT(toe.n, 500);
+  // Standard error of an SD from n samples: sigma / sqrt(2 n), under 0.3 mm here; 5 of them.
+  for (size_t a = 0; a < 3; ++a) {
+    EXPECT_NEAR(toe.axis_sd_mm[a], 10.0, 1.5) << a;
+    EXPECT_NEAR(toe.axis_bias_mm[a], 0.0, 2.0) << a;  // sd 10 / sqrt(600) = 0.4 mm
+  }
 }
 
 TEST(ScoreTest, SimilarityTransformAlignsAwayInProcrustes) {
