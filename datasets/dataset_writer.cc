@@ -105,25 +105,12 @@ DatasetWriter::~DatasetWriter() = default;
 void DatasetWriter::write_sensor_calibration(const sim::DepthSensorInfo& info,
                                              const SensorOut& out) const {
   const sim::PinholeCamera& c = info.camera;
-  ordered_json intrinsics = {{"type", info.type},
-                             {"width", c.width},
-                             {"height", c.height},
-                             {"fx", c.fx},
-                             {"fy", c.fy},
-                             {"cx", c.cx},
-                             {"cy", c.cy},
-                             {"rate_hz", info.rate_hz},
-                             {"range_m", {info.min_range_m, info.max_range_m}},
-                             {"depth_unit", "mm"},
-                             {"distortion",
-                              {{"k1", c.distortion.k1},
-                               {"k2", c.distortion.k2},
-                               {"p1", c.distortion.p1},
-                               {"p2", c.distortion.p2},
-                               {"k3", c.distortion.k3}}},
-                             {"noise", info.noise},
-                             {"amplitude_scale", info.has_amplitude ? 10000 : 0},
-                             {"pixel_convention", "(0,0) is the centre of the top-left pixel"}};
+  ordered_json intrinsics = camera_intrinsics_json(info.type, c, info.rate_hz);
+  intrinsics["range_m"] = {info.min_range_m, info.max_range_m};
+  intrinsics["depth_unit"] = "mm";
+  intrinsics["noise"] = info.noise;
+  intrinsics["amplitude_scale"] = info.has_amplitude ? 10000 : 0;
+  add_camera_lens_json(c, intrinsics);
   write_file_atomic(out.dir / kIntrinsicsFile, intrinsics.dump(2) + "\n");
   // X_RS: the optical frame (x right, y down, z forward) in the rollator frame, true and as a
   // calibration with the scene's calibration_error gives it (trackers get the calibrated one).

@@ -47,25 +47,12 @@ RgbSensorWriter::RgbSensorWriter(const fs::path& sensor_dir, const sim::RgbSenso
   if (info_.preview_every > 0) make_directories(dir_ / "preview");
   if (info_.openpose_json) make_directories(dir_ / "openpose");
   const sim::PinholeCamera& c = info_.camera;
-  ordered_json intrinsics = {{"type", info_.type},
-                             {"width", c.width},
-                             {"height", c.height},
-                             {"fx", c.fx},
-                             {"fy", c.fy},
-                             {"cx", c.cx},
-                             {"cy", c.cy},
-                             {"rate_hz", info_.rate_hz},
-                             {"distortion",
-                              {{"k1", c.distortion.k1},
-                               {"k2", c.distortion.k2},
-                               {"p1", c.distortion.p1},
-                               {"p2", c.distortion.p2},
-                               {"k3", c.distortion.k3}}},
-                             {"noise", info_.noise},
-                             {"keypoints", "BODY_25"},
-                             {"preview_every", info_.preview_every},
-                             {"openpose_json", info_.openpose_json},
-                             {"pixel_convention", "(0,0) is the centre of the top-left pixel"}};
+  ordered_json intrinsics = camera_intrinsics_json(info_.type, c, info_.rate_hz);
+  intrinsics["noise"] = info_.noise;
+  intrinsics["keypoints"] = "BODY_25";
+  intrinsics["preview_every"] = info_.preview_every;
+  intrinsics["openpose_json"] = info_.openpose_json;
+  add_camera_lens_json(c, intrinsics);
   write_file_atomic(dir_ / kIntrinsicsFile, intrinsics.dump(2) + "\n");
   ordered_json extrinsics = {
       {"mount", info_.on_rollator ? "rollator" : "world"},

@@ -33,4 +33,19 @@ nlohmann::ordered_json pose_json(const sim::Pose& X) {
   return {{"xyz_m", {t.x(), t.y(), t.z()}}, {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
 }
 
+nlohmann::ordered_json camera_intrinsics_json(const std::string& type, const sim::PinholeCamera& c,
+                                              double rate_hz) {
+  return {{"type", type}, {"width", c.width}, {"height", c.height}, {"fx", c.fx},
+          {"fy", c.fy},   {"cx", c.cx},       {"cy", c.cy},         {"rate_hz", rate_hz}};
+}
+
+void add_camera_lens_json(const sim::PinholeCamera& c, nlohmann::ordered_json& intrinsics) {
+  intrinsics["distortion"] = {{"k1", c.distortion.k1},
+                              {"k2", c.distortion.k2},
+                              {"p1", c.distortion.p1},
+                              {"p2", c.distortion.p2},
+                              {"k3", c.distortion.k3}};
+  intrinsics["pixel_convention"] = "(0,0) is the centre of the top-left pixel";
+}
+
 }  // namespace gaitbench::datasets

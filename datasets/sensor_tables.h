@@ -12,6 +12,7 @@
 
 #include "datasets/csv_file.h"
 #include "sim/body/skeleton.h"
+#include "sim/core/camera.h"
 #include "sim/core/pose.h"
 
 namespace gaitbench::datasets {
@@ -28,5 +29,12 @@ void write_frames_row(CsvFile& csv, int64_t frame, const std::string& t_s, const
 
 // {"xyz_m": [x, y, z], "quaternion_wxyz": [w, x, y, z]} (extrinsics.json).
 nlohmann::ordered_json pose_json(const sim::Pose& X);
+
+// intrinsics.json's common part: type, width, height, fx, fy, cx, cy, rate_hz; each writer adds
+// its sensor's own keys, then camera_lens_json's.
+nlohmann::ordered_json camera_intrinsics_json(const std::string& type,
+                                              const sim::PinholeCamera& camera, double rate_hz);
+// The lens and pixel conventions that close intrinsics.json: distortion, pixel_convention.
+void add_camera_lens_json(const sim::PinholeCamera& camera, nlohmann::ordered_json& intrinsics);
 
 }  // namespace gaitbench::datasets

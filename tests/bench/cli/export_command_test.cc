@@ -14,36 +14,16 @@
 #include <vector>
 
 #include "../../datasets/test_dir.h"
+#include "../run_gaitbench.h"
 
 namespace gaitbench::bench {
 namespace {
 
 namespace fs = std::filesystem;
+using gaitbench::testing::run;
+using gaitbench::testing::slurp;
 using gaitbench::testing::TestDir;
-
-struct Result {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Result run(const TestDir& dir, const std::string& args) {
-  const std::string command = std::string(GAITBENCH_BINARY) + " " + args + " >" +
-                              (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
-  const int status = std::system(command.c_str());
-  Result r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(dir / "stdout");
-  r.err = slurp(dir / "stderr");
-  return r;
-}
+using Result = gaitbench::testing::CliResult;
 
 TEST(ExportCommandTest, ExportsAndRefusesBadRequestsInOneLine) {
   TestDir dir;

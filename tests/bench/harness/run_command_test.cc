@@ -18,31 +18,17 @@
 
 #include "../../datasets/same_files.h"
 #include "../../datasets/test_dir.h"
+#include "../run_gaitbench.h"
 
 namespace gaitbench::bench {
 namespace {
 
 namespace fs = std::filesystem;
+using gaitbench::testing::run;
 using gaitbench::testing::slurp;
 using gaitbench::testing::TestDir;
+using Result = gaitbench::testing::CliResult;
 using nlohmann::json;
-
-struct Result {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-Result run(const TestDir& dir, const std::string& args) {
-  const std::string command = std::string(GAITBENCH_BINARY) + " " + args + " >" +
-                              (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
-  const int status = std::system(command.c_str());
-  Result r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(dir / "stdout");
-  r.err = slurp(dir / "stderr");
-  return r;
-}
 
 int lines(const std::string& text) {
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "../../datasets/test_dir.h"
+#include "../run_gaitbench.h"
 #include "datasets/csv_reader.h"
 #include "datasets/dataset_reader.h"
 #include "datasets/generate.h"
@@ -18,27 +19,10 @@ namespace gaitbench::bench {
 namespace {
 
 namespace fs = std::filesystem;
+using gaitbench::testing::run;
+using gaitbench::testing::slurp;
 using gaitbench::testing::TestDir;
-
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Result run(const TestDir& dir, const std::string& args) {
-  const std::string command = std::string(GAITBENCH_BINARY) + " " + args + " >" +
-                              (dir / "stdout").string() + " 2>" + (dir / "stderr").string();
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "stdout"),
-          slurp(dir / "stderr")};
-}
+using Result = gaitbench::testing::CliResult;
 
 // estimates.csv with the truth of frames.csv: t_s and every joint's _x/_y/_z.
 void write_truth_estimates(const fs::path& frames_csv, const fs::path& out,
