@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "foot_slip.h"
 #include "sim/body/body_mesh.h"
 #include "sim/core/errors.h"
 #include "sim/core/units.h"
@@ -95,13 +96,7 @@ TEST_P(PathWalkTest, TurnsByThePathsAngleWithFeetPlanted) {
       w.gait->evaluate(t + 0.001, b);
       const Pose& Xa = a.body.segment(foot);
       worst_sink = std::min(worst_sink, foot_clearance(g, Xa));
-      const bool heel =
-          (Xa * g.p_FHeelBall).z() - g.heel_radius <= (Xa * g.p_FToeBall).z() - g.toe_radius;
-      const Eigen::Vector3d p_F =
-          (heel ? g.p_FHeelBall : g.p_FToeBall) +
-          Xa.linear().transpose() * Eigen::Vector3d(0, 0, -(heel ? g.heel_radius : g.toe_radius));
-      const Eigen::Vector3d slip = b.body.segment(foot) * p_F - Xa * p_F;
-      skate += std::hypot(slip.x(), slip.y());
+      skate += contact_slip_m(g, Xa, b.body.segment(foot));
     }
     worst_skate = std::max(worst_skate, skate);
     ++stances;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "foot_slip.h"
 #include "sim/body/body_mesh.h"
 #include "sim/core/units.h"
 #include "sim/motion/foot_contact.h"
@@ -112,14 +113,7 @@ TEST_P(NormalWalkTest, FeetPlantAndClear) {
         const double c = foot_clearance(g, Xa);
         worst_sink = std::min(worst_sink, c);
         if (stance) {
-          // Slip of the material point at the contact: the lower ball's bottom point.
-          const bool heel =
-              (Xa * g.p_FHeelBall).z() - g.heel_radius <= (Xa * g.p_FToeBall).z() - g.toe_radius;
-          const Eigen::Vector3d centre = heel ? g.p_FHeelBall : g.p_FToeBall;
-          const double r = heel ? g.heel_radius : g.toe_radius;
-          const Eigen::Vector3d p_F = centre + Xa.linear().transpose() * Eigen::Vector3d(0, 0, -r);
-          const Eigen::Vector3d slip = Xb * p_F - Xa * p_F;
-          skate += std::hypot(slip.x(), slip.y());
+          skate += contact_slip_m(g, Xa, Xb);
         } else {
           const double u = (t - events[i].t_s) / (events[j].t_s - events[i].t_s);
           if (u > 0.25 && u < 0.85) min_clear = std::min(min_clear, c);
@@ -495,13 +489,7 @@ TEST(GaitPatternTest, EveryPatternKeepsItsFeetPlanted) {
         w.gait->evaluate(std::min(t + 0.002, events[j].t_s), b);
         const Pose& Xa = a.body.segment(foot);
         worst_sink = std::min(worst_sink, foot_clearance(g, Xa));
-        const bool heel =
-            (Xa * g.p_FHeelBall).z() - g.heel_radius <= (Xa * g.p_FToeBall).z() - g.toe_radius;
-        const Eigen::Vector3d p_F =
-            (heel ? g.p_FHeelBall : g.p_FToeBall) +
-            Xa.linear().transpose() * Eigen::Vector3d(0, 0, -(heel ? g.heel_radius : g.toe_radius));
-        const Eigen::Vector3d slip = b.body.segment(foot) * p_F - Xa * p_F;
-        skate += std::hypot(slip.x(), slip.y());
+        skate += contact_slip_m(g, Xa, b.body.segment(foot));
       }
       worst_skate = std::max(worst_skate, skate);
     }
