@@ -9,7 +9,8 @@ target_compile_definitions(gaitbench_bench PRIVATE
   GAITBENCH_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gaitbench_set_warnings(gaitbench_bench)
 # harness/: gaitbench run (issue 6).
-target_sources(gaitbench_bench PRIVATE cli/run_command.cc harness/run.cc harness/packet_queue.cc)
+target_sources(gaitbench_bench PRIVATE cli/run_command.cc harness/run.cc harness/packet_queue.cc
+  harness/outlier_injection.cc)
 target_link_libraries(gaitbench_bench PRIVATE Threads::Threads)
 # The report: report.html and its SVG plots (harness/report.h).
 target_sources(gaitbench_bench PRIVATE harness/report.cc harness/report_data.cc
@@ -18,7 +19,8 @@ target_sources(gaitbench_bench PRIVATE harness/report.cc harness/report_data.cc
 # and compare commands.
 target_sources(gaitbench_bench PRIVATE
   metrics/score.cc metrics/results_json.cc metrics/estimates_csv.cc metrics/results_dir.cc
-  metrics/dataset_truth.cc metrics/compare.cc cli/score_command.cc cli/compare_command.cc)
+  metrics/dataset_truth.cc metrics/compare.cc cli/score_command.cc cli/compare_command.cc
+  metrics/outlier_score.cc)
 target_link_libraries(gaitbench_bench PUBLIC nlohmann_json::nlohmann_json)
 
 add_executable(gaitbench cli/main.cc)

@@ -34,6 +34,22 @@ CLI::App* add_run_command(CLI::App& app, RunArgs& args) {
   run->add_option("--out", args.out, "results directory (default: runs/<scene>)");
   run->add_flag("--no-noise", args.no_noise, "clean sensor signals");
   run->add_flag("--quiet", args.quiet, "no summary lines");
+  run->add_option("--inject-outliers", args.inject_outliers,
+                  "corrupt N depth frames of the scored sensor, one per equal stretch after the "
+                  "first second, placed from the seed; every tracker gets the same ones and is "
+                  "scored on whether it followed them (results.json \"outliers\")")
+      ->type_name("N");
+  run->add_option("--inject-outlier-frames", args.inject_outlier_frames,
+                  "corrupt exactly these frame numbers of the scored sensor instead, e.g. 40,95")
+      ->type_name("F,F,...");
+  run->add_option("--outlier-kind", args.outlier_kind,
+                  "shift: every reading farther by --outlier-depth-m (a disparity offset); region: "
+                  "the same on a rectangle of a quarter of the image; spikes: 5 % of the readings "
+                  "nearer or farther by it (default shift)")
+      ->type_name("shift|region|spikes");
+  run->add_option("--outlier-depth-m", args.outlier_depth_m,
+                  "depth error of a corrupted reading, m, + = farther (default 0.08)")
+      ->type_name("M");
   return run;
 }
 
@@ -50,6 +66,17 @@ int run_run(const RunArgs& args) {
   RunOptions options;
   options.noise = !args.no_noise;
   options.duration_s = args.duration_s;
+  options.outliers.count = args.inject_outliers;
+  if (!args.inject_outlier_frames.empty())
+    options.outliers.frames = parse_frame_list(args.inject_outlier_frames);
+  options.outliers.kind = parse_outlier_kind(args.outlier_kind);
+  options.outliers.depth_m = args.outlier_depth_m;
+  try {
+    options.outliers.validate();
+  } catch (const sim::ParamError& e) {
+    const std::string option = e.field() == "depth_m" ? "--outlier-depth-m" : "--inject-outliers";
+    throw sim::InputError(option + ": " + e.rule());
+  }
   std::vector<TrackerRun> runs;
   if (!args.dataset.empty()) {
     if (!args.overrides.empty() || args.seed || args.duration_s || args.no_noise) {

@@ -22,6 +22,11 @@ struct RunArgs {
   std::string out;
   bool no_noise = false;
   bool quiet = false;
+  // Outlier injection (bench/harness/outlier_injection.h).
+  int inject_outliers = 0;
+  std::string inject_outlier_frames;
+  std::string outlier_kind = "shift";
+  double outlier_depth_m = 0.08;
 };
 
 CLI::App* add_run_command(CLI::App& app, RunArgs& args);

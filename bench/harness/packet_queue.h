@@ -19,6 +19,10 @@ struct FramePacket {
   algorithms::FrameSet frames;
   std::vector<sim::DepthImageMm> images;  // sized once: the views' pointers stay valid
   algorithms::ReferenceTruth truth;
+  // --inject-outliers: the scored frame was corrupted in `images`; `clean` holds it as rendered
+  // (for the trackers' clean twins).
+  bool injected = false;
+  sim::DepthImageMm clean;
 };
 
 class PacketQueue {

@@ -38,7 +38,31 @@ std::string describe(const std::vector<SensorEntry>& sensors) {
 struct SourceOutput {
   SequenceTruth truth;
   std::vector<StripFrame> strip;
+  std::vector<InjectedFrame> injected;  // --inject-outliers: the frames corrupted, in order
 };
+
+// The frames of the scored sensor to corrupt (none when injection is off).
+std::vector<int64_t> plan_outliers(const RunOptions& options, uint64_t seed,
+                                   const std::vector<int64_t>& frames,
+                                   const std::vector<sim::Stamp>& stamps) {
+  if (!options.outliers.enabled()) return {};
+  return choose_outlier_frames(options.outliers, seed, frames, stamps);
+}
+
+// Corrupts the scored camera's image of `packet` when `frame` is planned, keeping the clean one
+// for the twins and recording what the corruption did to each joint.
+void inject_if_planned(const RunOptions& options, uint64_t seed, const std::vector<int64_t>& plan,
+                       int64_t frame, sim::Stamp stamp, const sim::PinholeCamera& camera,
+                       const sim::Pose& X_RC_true,
+                       const std::array<Eigen::Vector3d, sim::kJointCount>& p_RJ,
+                       sim::DepthImageMm& image, FramePacket& packet, SourceOutput& out) {
+  packet.injected = std::binary_search(plan.begin(), plan.end(), frame);
+  if (!packet.injected) return;
+  packet.clean = image;
+  corrupt_depth(options.outliers, seed, frame, image);
+  out.injected.push_back(
+      injected_frame(options.outliers, seed, frame, stamp, camera, X_RC_true, p_RJ));
+}
 
 using Producer = std::function<void(PacketQueue&, SourceOutput&)>;
 
@@ -134,6 +158,21 @@ void produce_live(const sim::Scene& scene, const RunOptions& options, const std:
     if (a.kind != b.kind) return a.kind < b.kind;
     return a.sensor < b.sensor;
   });
+  std::vector<int64_t> plan;
+  if (options.outliers.enabled()) {
+    if (scored_depth < 0) {
+      throw sim::InputError("--inject-outliers: corrupts depth frames, and the scored sensor " +
+                            scored_id + " is no depth camera");
+    }
+    std::vector<int64_t> scored_frames;
+    std::vector<sim::Stamp> scored_stamps;
+    for (const Event& e : events) {
+      if (e.kind != Kind::kDepth || static_cast<int>(e.sensor) != scored_depth) continue;
+      scored_frames.push_back(e.index);
+      scored_stamps.push_back(e.t);
+    }
+    plan = plan_outliers(options, scene.seed, scored_frames, scored_stamps);
+  }
   out.truth.frames.reserve(static_cast<size_t>(scored_count));
   out.truth.events = simulator.gait_events();
   out.truth.strides = simulator.strides(out.truth.events);
@@ -191,6 +230,12 @@ void produce_live(const sim::Scene& scene, const RunOptions& options, const std:
       packet.images[s] = latest[s].depth_mm;
       frames.depth.push_back({depths[s].id, latest[s].stamp, depths[s].camera,
                               depth_X_RC(depths[s], latest[s].stamp, true), &packet.images[s]});
+    }
+    packet.injected = false;
+    if (scored_depth >= 0 && !plan.empty()) {
+      const auto sd = static_cast<size_t>(scored_depth);
+      inject_if_planned(options, scene.seed, plan, index, t, depths[sd].camera,
+                        depth_X_RC(depths[sd], t, false), p_RJ, packet.images[sd], packet, out);
     }
     std::swap(frames.keypoints, pending_keypoints);
     std::swap(frames.ir, pending_ir);
@@ -310,6 +355,16 @@ void produce_dataset(const datasets::DatasetReader& reader, const RunOptions& op
     if (a.kind != b.kind) return a.kind < b.kind;
     return a.sensor < b.sensor;
   });
+  std::vector<int64_t> plan;
+  if (options.outliers.enabled()) {
+    std::vector<int64_t> scored_frames;
+    std::vector<sim::Stamp> scored_stamps;
+    for (const datasets::FrameRecord& r : frames[scored]) {
+      scored_frames.push_back(r.index);
+      scored_stamps.push_back(r.t);
+    }
+    plan = plan_outliers(options, reader.seed(), scored_frames, scored_stamps);
+  }
 
   std::vector<sim::DepthImageMm> latest(sensors.size());
   std::vector<sim::Stamp> latest_t(sensors.size());
@@ -364,6 +419,12 @@ void produce_dataset(const datasets::DatasetReader& reader, const RunOptions& op
       fs.depth.push_back({sensors[s].id, latest_t[s], sensors[s].camera,
                           sim::Pose(X_RM(sensors[s], latest_t[s]) * sensors[s].X_MS_calibrated),
                           &packet.images[s]});
+    }
+    packet.injected = false;
+    if (!plan.empty()) {
+      inject_if_planned(options, reader.seed(), plan, record.index, record.t, cal.camera,
+                        sim::Pose(X_RM(cal, record.t) * cal.X_MS), truth.p_RJ,
+                        packet.images[scored], packet, out);
     }
     fs.keypoints.clear();
     std::swap(fs.ir, pending_ir);
@@ -441,7 +502,8 @@ void add_estimate(const algorithms::Estimate& e, const FrameSet& frames, const s
 }
 
 // The two threads: `produce` fills packets, this thread runs every tracker on each in turn.
-std::vector<TrackerRun> run_pipeline(Prepared& prepared, const Producer& produce,
+// `twins` (with --inject-outliers): a second instance of every tracker, fed the clean stream.
+std::vector<TrackerRun> run_pipeline(Prepared& prepared, Prepared* twins, const Producer& produce,
                                      SequenceTruth head, const RunOptions& options) {
   PacketQueue queue(options.queue_capacity);
   SourceOutput source;
@@ -462,7 +524,9 @@ std::vector<TrackerRun> run_pipeline(Prepared& prepared, const Producer& produce
     runs[k].reference = prepared.infos[k]->reference;
     runs[k].budget_ms = 1000.0 / (3.0 * head.rate_hz);
     prepared.trackers[k]->reset();
+    if (twins != nullptr) twins->trackers[k]->reset();
   }
+  std::vector<EstimateTable> clean(twins != nullptr ? n : 0);
   std::string failure;
   try {
     for (int slot = queue.pop(); slot >= 0; slot = queue.pop()) {
@@ -484,6 +548,20 @@ std::vector<TrackerRun> run_pipeline(Prepared& prepared, const Producer& produce
                 .count();
         runs[k].latency.push_back({packet.frames.frame, packet.frames.stamp, ms});
         add_estimate(estimate, packet.frames, runs[k].tracker, runs[k].estimates);
+        if (twins == nullptr) continue;
+        // The twin: the same frames with the scored image as rendered.
+        algorithms::FrameSet& fs = packet.frames;
+        const sim::DepthImageMm* shown = fs.depth.empty() ? nullptr : fs.depth[0].depth_mm;
+        if (packet.injected && shown != nullptr) fs.depth[0].depth_mm = &packet.clean;
+        try {
+          add_estimate(twins->trackers[k]->process(fs), fs, runs[k].tracker, clean[k]);
+        } catch (const std::exception& e) {
+          failure = "tracker " + runs[k].tracker +
+                    " (its twin on the clean frames) threw at frame " + std::to_string(fs.frame) +
+                    " (t " + fs.stamp.str() + " s): " + e.what();
+        }
+        if (shown != nullptr) fs.depth[0].depth_mm = shown;
+        if (!failure.empty()) break;
       }
       queue.release(slot);
       if (!failure.empty()) break;
@@ -509,6 +587,34 @@ std::vector<TrackerRun> run_pipeline(Prepared& prepared, const Producer& produce
   for (TrackerRun& run : runs) {
     run.truth = source.truth;
     run.strip = source.strip;
+  }
+  if (twins != nullptr) {
+    // The twins' rows the scorer compares: each injected frame, the one before, the window after.
+    std::set<int64_t> keep_ns;
+    const auto& tf = source.truth.frames;
+    for (const InjectedFrame& inj : source.injected) {
+      const auto it =
+          std::lower_bound(tf.begin(), tf.end(), inj.stamp,
+                           [](const TruthFrame& f, sim::Stamp t) { return f.stamp < t; });
+      if (it == tf.end()) continue;
+      const auto i = static_cast<long>(it - tf.begin());
+      for (long d = -1; d <= options.outliers.follow_window; ++d) {
+        if (i + d >= 0 && i + d < static_cast<long>(tf.size()))
+          keep_ns.insert(tf[static_cast<size_t>(i + d)].stamp.ns);
+      }
+    }
+    for (size_t k = 0; k < n; ++k) {
+      OutlierInjection o;
+      o.kind = outlier_kind_name(options.outliers.kind);
+      o.depth_m = options.outliers.depth_m;
+      o.follow_fraction = options.outliers.follow_fraction;
+      o.follow_window = options.outliers.follow_window;
+      o.frames = source.injected;
+      for (EstimateRow& row : clean[k].rows) {
+        if (keep_ns.count(row.stamp.ns) != 0) o.clean.rows.push_back(std::move(row));
+      }
+      runs[k].outliers = std::move(o);
+    }
   }
   return runs;
 }
@@ -562,6 +668,7 @@ size_t choose_scored_sensor(
 std::vector<TrackerRun> run_live(sim::Scene scene, const algorithms::TrackerRegistry& registry,
                                  const std::vector<algorithms::TrackerSpec>& specs,
                                  const RunOptions& options) {
+  options.outliers.validate();
   Prepared prepared = prepare(registry, specs);
   if (options.duration_s) {
     if (!(*options.duration_s > 0)) throw sim::InputError("--duration: must be > 0");
@@ -580,13 +687,16 @@ std::vector<TrackerRun> run_live(sim::Scene scene, const algorithms::TrackerRegi
                                                                    SourceOutput& out) {
     produce_live(scene, options, id, q, out);
   };
-  return run_pipeline(prepared, produce, head, options);
+  std::optional<Prepared> twins;
+  if (options.outliers.enabled()) twins = prepare(registry, specs);
+  return run_pipeline(prepared, twins ? &*twins : nullptr, produce, head, options);
 }
 
 std::vector<TrackerRun> run_dataset(const datasets::DatasetReader& reader,
                                     const algorithms::TrackerRegistry& registry,
                                     const std::vector<algorithms::TrackerSpec>& specs,
                                     const RunOptions& options) {
+  options.outliers.validate();
   Prepared prepared = prepare(registry, specs);
   std::vector<SensorEntry> sensors;
   for (const datasets::SensorCalibration& s : reader.sensors()) sensors.push_back({s.id, s.type});
@@ -601,7 +711,9 @@ std::vector<TrackerRun> run_dataset(const datasets::DatasetReader& reader,
                                                                     SourceOutput& out) {
     produce_dataset(reader, options, id, q, out);
   };
-  return run_pipeline(prepared, produce, head, options);
+  std::optional<Prepared> twins;
+  if (options.outliers.enabled()) twins = prepare(registry, specs);
+  return run_pipeline(prepared, twins ? &*twins : nullptr, produce, head, options);
 }
 
 std::vector<ScoreReport> write_runs(const std::filesystem::path& out,

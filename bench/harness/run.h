@@ -18,6 +18,7 @@
 
 #include "algorithms/tracker_params.h"
 #include "algorithms/tracker_registry.h"
+#include "bench/harness/outlier_injection.h"
 #include "bench/metrics/score.h"
 #include "bench/metrics/sequence.h"
 #include "datasets/dataset_reader.h"
@@ -30,6 +31,10 @@ struct RunOptions {
   int queue_capacity = 4;  // FrameSets in flight between the simulation and the trackers
   bool noise = true;       // live: false gives every sensor's clean signal
   std::optional<double> duration_s;  // live: replaces the scene's duration
+  // Corrupted depth frames of the scored sensor (outlier_injection.h), live and --dataset alike.
+  // When enabled every tracker also runs as a twin on the clean stream, so the scorer can tell
+  // whether it followed a corrupted frame (the twin's time is not in the latency).
+  OutlierParams outliers;
 };
 
 // Checks every tracker's required sensors against `sensors` (id, type), and returns the index of

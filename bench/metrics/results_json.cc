@@ -13,6 +13,8 @@ namespace {
 
 using nlohmann::json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// What budget_met means (issue 7); files without it used p95 <= budget_ms.
+constexpr const char* kBudgetRule = "median <= budget_ms and p99 <= period_ms";
 
 json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -51,6 +53,77 @@ struct Reader {
 double opt_number(const json& j, const char* key) {
   if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return kNaN;
   return j[key].get<double>();
+}
+
+json outliers_to_json(const OutlierScore& o) {
+  json frames = json::array();
+  for (const OutlierFrameScore& f : o.frames) {
+    json extras = json::object();
+    for (const auto& [name, v] : f.extras) extras[name] = num(v);
+    frames.push_back({{"frame", f.frame},
+                      {"t_s", f.t_s},
+                      {"outcome", f.outcome},
+                      {"followed", f.outcome == "followed"},
+                      {"estimated", f.estimated},
+                      {"judged_joints", f.judged_joints},
+                      {"jump_mm", num(f.jump_mm)},
+                      {"ratio", num(f.ratio)},
+                      {"along_ratio", num(f.along_ratio)},
+                      {"joint", f.joint},
+                      {"displacement_mm", num(f.displacement_mm)},
+                      {"error_mm", num(f.error_mm)},
+                      {"clean_error_mm", num(f.clean_error_mm)},
+                      {"extras", extras}});
+  }
+  return {{"kind", o.kind},
+          {"depth_m", o.depth_m},
+          {"follow_fraction", o.follow_fraction},
+          {"follow_window", o.follow_window},
+          {"injected", o.injected},
+          {"followed", o.followed},
+          {"disturbed", o.disturbed},
+          {"rejected", o.rejected},
+          {"unaffected", o.unaffected},
+          {"max_jump_mm", num(o.max_jump_mm)},
+          {"max_ratio", num(o.max_ratio)},
+          {"frames", frames}};
+}
+
+OutlierScore outliers_from_json(const json& j, const std::string& name) {
+  const Reader rd{name};
+  OutlierScore o;
+  o.kind = j.value("kind", std::string());
+  o.depth_m = opt_number(j, "depth_m");
+  o.follow_fraction = opt_number(j, "follow_fraction");
+  o.follow_window = j.value("follow_window", 1);
+  o.injected = rd.integer(j, "injected", "outliers");
+  o.followed = rd.integer(j, "followed", "outliers");
+  o.rejected = rd.integer(j, "rejected", "outliers");
+  o.disturbed = j.value("disturbed", 0);
+  o.unaffected = j.value("unaffected", 0);
+  o.max_jump_mm = rd.number(j, "max_jump_mm", "outliers");
+  o.max_ratio = opt_number(j, "max_ratio");
+  for (const json& f : j.value("frames", json::array())) {
+    OutlierFrameScore s;
+    s.frame = f.value("frame", int64_t{0});
+    s.t_s = opt_number(f, "t_s");
+    s.outcome = f.value("outcome", std::string());
+    s.estimated = f.value("estimated", false);
+    s.judged_joints = f.value("judged_joints", 0);
+    s.jump_mm = opt_number(f, "jump_mm");
+    s.ratio = opt_number(f, "ratio");
+    s.along_ratio = opt_number(f, "along_ratio");
+    s.joint = f.value("joint", std::string());
+    s.displacement_mm = opt_number(f, "displacement_mm");
+    s.error_mm = opt_number(f, "error_mm");
+    s.clean_error_mm = opt_number(f, "clean_error_mm");
+    if (f.contains("extras") && f["extras"].is_object()) {
+      for (const auto& [k, v] : f["extras"].items())
+        s.extras.emplace_back(k, v.is_number() ? v.get<double>() : kNaN);
+    }
+    o.frames.push_back(std::move(s));
+  }
+  return o;
 }
 
 }  // namespace
@@ -144,6 +217,9 @@ json results_to_json(const ScoreReport& r) {
                      {"p95", num(l.p95)}, {"p99", num(l.p99)},   {"max", num(l.max)}};
   j["budget_ms"] = num(r.budget_ms);
   j["budget_met"] = r.budget_met;
+  j["period_ms"] = num(r.period_ms());
+  j["budget_rule"] = kBudgetRule;
+  if (r.outliers) j["outliers"] = outliers_to_json(*r.outliers);
   j["message"] = r.message;
   return j;
 }
@@ -262,6 +338,13 @@ ScoreReport results_from_json(const json& j, const std::string& name) {
     r.latency_ms.max = rd.number(l, "max", "latency_ms");
     r.budget_ms = rd.number(j, "budget_ms", "");
     r.budget_met = j.value("budget_met", true);
+    // Before the rule of issue 7 budget_met meant p95 <= budget_ms: judge those files anew.
+    if (j.value("budget_rule", std::string()) != kBudgetRule) {
+      r.budget_met = latency_budget_met(r.latency_ms.median, r.latency_ms.p99, r.budget_ms);
+    }
+    if (j.contains("outliers") && j["outliers"].is_object()) {
+      r.outliers = outliers_from_json(j["outliers"], rd.name);
+    }
     r.message = j.value("message", "");
   } catch (const json::exception& e) {
     throw sim::InputError(name + ": " + e.what());

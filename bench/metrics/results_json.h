@@ -4,7 +4,13 @@
 // "all_joints", per joint "detection_rate"/"expected"/"estimated", "pa_frames", per angle
 // "cycles" as in the contract, "gait_source"/"gait_note", "agreement" {<gait param>: {n, bias,
 // sd, loa_low, loa_high, icc}}, per event "detected"/"matched"/"bias_ms", "budget_met",
-// "message".
+// "message"; "period_ms" and "budget_rule" (budget_met = median <= budget_ms and p99 <=
+// period_ms; a file without budget_rule is judged anew on reading, its old budget_met being
+// p95 <= budget_ms); "outliers" (gaitbench run --inject-outliers, bench/metrics/outlier_score.h):
+// {kind, depth_m, follow_fraction, follow_window, injected, followed, disturbed, rejected,
+//  unaffected, max_jump_mm, max_ratio, frames: [{frame, t_s, outcome, followed, estimated,
+//  judged_joints, jump_mm, ratio, along_ratio, joint, displacement_mm, error_mm, clean_error_mm,
+//  extras}]}.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>

@@ -154,6 +154,16 @@ std::array<std::vector<Stride>, 2> truth_cycles(const SequenceTruth& truth,
   return out;
 }
 
+}  // namespace
+
+bool latency_budget_met(double median_ms, double p99_ms, double budget_ms) {
+  if (!std::isfinite(median_ms) || !std::isfinite(p99_ms)) return true;  // nothing timed
+  if (!(budget_ms > 0.0)) return true;
+  return median_ms <= budget_ms && p99_ms <= 3.0 * budget_ms;
+}
+
+namespace {
+
 void fill_latency(const TrackerRun& run, ScoreReport& report) {
   std::vector<double> ms;
   ms.reserve(run.latency.size());
@@ -167,7 +177,7 @@ void fill_latency(const TrackerRun& run, ScoreReport& report) {
   l.p99 = quantile_sorted(ms, 0.99);
   l.max = ms.empty() ? kNaN : ms.back();
   report.budget_ms = run.budget_ms;
-  report.budget_met = ms.empty() || run.budget_ms <= 0.0 || l.p95 <= run.budget_ms;
+  report.budget_met = latency_budget_met(l.median, l.p99, run.budget_ms);
 }
 
 }  // namespace
@@ -417,6 +427,9 @@ ScoreReport score(const TrackerRun& run, const ScoreOptions& options) {
     const int r = frame_row[f];
     return r < 0 ? nullptr : &run.estimates.rows[static_cast<size_t>(r)];
   };
+  // Frames the harness corrupted are scored apart (outlier_score.h), not in the accuracy.
+  const std::vector<bool> injected = injected_truth_frames(run);
+  report.outliers = score_outliers(run);
 
   // --- Joints ---
   std::array<std::vector<double>, sim::kJointCount> joint_errors;
@@ -426,6 +439,7 @@ ScoreReport score(const TrackerRun& run, const ScoreOptions& options) {
   std::vector<double> all_errors, pa_errors;
   std::vector<Eigen::Vector3d> est_pts, true_pts;
   for (size_t f = 0; f < frames.size(); ++f) {
+    if (injected[f]) continue;
     const TruthFrame& tf = frames[f];
     const EstimateRow* row = row_of(f);
     if (row != nullptr) {
@@ -503,6 +517,7 @@ ScoreReport score(const TrackerRun& run, const ScoreOptions& options) {
     const auto ai = static_cast<size_t>(a);
     std::vector<double> diffs;
     for (size_t f = 0; f < frames.size(); ++f) {
+      if (injected[f]) continue;
       const EstimateRow* row = row_of(f);
       const double t = sim::rad_to_deg(frames[f].angles_rad[ai]);
       if (row == nullptr || !row->angles_deg[ai] || !std::isfinite(t)) continue;
@@ -533,7 +548,7 @@ ScoreReport score(const TrackerRun& run, const ScoreOptions& options) {
         int in_cycle = 0, with_estimate = 0;
         for (size_t f = 0; f < frames.size(); ++f) {
           const double ts = frames[f].stamp.seconds();
-          if (ts < c.t_start || ts > c.t_end) continue;
+          if (ts < c.t_start || ts > c.t_end || injected[f]) continue;
           const double t = sim::rad_to_deg(frames[f].angles_rad[ai]);
           if (!std::isfinite(t)) continue;
           ++in_cycle;
@@ -577,6 +592,7 @@ ScoreReport score(const TrackerRun& run, const ScoreOptions& options) {
   auto est_track = [&](sim::Joint j) {
     Track track(frames.size());
     for (size_t f = 0; f < frames.size(); ++f) {
+      if (injected[f]) continue;
       if (const EstimateRow* row = row_of(f))
         track[f] = row->p_RJ[static_cast<size_t>(sim::index(j))];
     }
@@ -749,6 +765,11 @@ ScoreReport score(const TrackerRun& run, const ScoreOptions& options) {
     << report.frames_total << " frames estimated";
   if (expected_total == 0) m << "; no joint was expected (none visible)";
   if (!report.budget_met) m << "; latency over budget";
+  if (report.outliers) {
+    m << "; " << report.outliers->injected << " corrupted frames (" << report.outliers->kind << " "
+      << fmt(-1, 1000.0 * report.outliers->depth_m)
+      << " mm) scored apart and left out of the accuracy figures";
+  }
   report.message = m.str();
   return report;
 }
@@ -769,8 +790,16 @@ std::string ScoreReport::brief() const {
     o << ", angle MAE " << fmt(2, sum / n) << " deg (" << n << " angles)";
   }
   if (latency_ms.n > 0) {
-    o << ", latency median " << fmt(2, latency_ms.median) << " / p95 " << fmt(2, latency_ms.p95)
-      << " ms (budget " << fmt(1, budget_ms) << ", " << (budget_met ? "met" : "NOT met") << ")";
+    o << ", latency median " << fmt(2, latency_ms.median) << " / p99 " << fmt(2, latency_ms.p99)
+      << " ms (budget median <= " << fmt(1, budget_ms) << ", p99 <= " << fmt(1, period_ms()) << ": "
+      << (budget_met ? "met" : "NOT met") << ")";
+  }
+  if (outliers) {
+    o << ", outliers " << outliers->injected << " injected: " << outliers->followed << " followed, "
+      << outliers->disturbed << " disturbed, " << outliers->rejected << " rejected";
+    if (outliers->unaffected > 0) o << ", " << outliers->unaffected << " unaffected";
+    if (std::isfinite(outliers->max_jump_mm))
+      o << " (max jump " << fmt(1, outliers->max_jump_mm) << " mm)";
   }
   return o.str();
 }
@@ -836,12 +865,31 @@ std::string ScoreReport::full() const {
   if (latency_ms.n > 0) {
     std::snprintf(line, sizeof line,
                   "latency: n %d  mean %.3f  median %.3f  p95 %.3f  p99 %.3f  max %.3f ms; budget "
-                  "%.2f ms %s\n",
+                  "median <= %.2f, p99 <= %.2f ms: %s\n",
                   latency_ms.n, latency_ms.mean, latency_ms.median, latency_ms.p95, latency_ms.p99,
-                  latency_ms.max, budget_ms, budget_met ? "met" : "NOT met");
+                  latency_ms.max, budget_ms, period_ms(), budget_met ? "met" : "NOT met");
     o << line;
   } else {
     o << "latency: not timed (scored from a file)\n";
+  }
+  if (outliers) {
+    std::snprintf(line, sizeof line,
+                  "outliers (%s, %+.0f mm; followed = a joint moved > %.2f of its displacement "
+                  "with the corruption, against the clean twin): %d injected, %d followed, %d "
+                  "disturbed, %d rejected, %d unaffected\n",
+                  outliers->kind.c_str(), 1000.0 * outliers->depth_m, outliers->follow_fraction,
+                  outliers->injected, outliers->followed, outliers->disturbed, outliers->rejected,
+                  outliers->unaffected);
+    o << line;
+    for (const OutlierFrameScore& f : outliers->frames) {
+      std::snprintf(line, sizeof line,
+                    "  frame %6lld t %8.3f s  %-10s jump %7.1f mm  ratio %6.3f along %6.3f (%s, "
+                    "displaced %.1f mm)  error %.1f mm vs clean %.1f mm\n",
+                    static_cast<long long>(f.frame), f.t_s, f.outcome.c_str(), f.jump_mm, f.ratio,
+                    f.along_ratio, f.joint.empty() ? "-" : f.joint.c_str(), f.displacement_mm,
+                    f.error_mm, f.clean_error_mm);
+      o << line;
+    }
   }
   return o.str();
 }

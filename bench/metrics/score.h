@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/metrics/outlier_score.h"
 #include "bench/metrics/sequence.h"
 
 namespace gaitbench::bench {
@@ -165,12 +166,20 @@ struct ScoreReport {
   std::map<std::string, EventScore> events;    // kEventNames; from the same events as gait
 
   LatencyScore latency_ms;
-  double budget_ms = 0.0;
-  bool budget_met = true;  // p95 latency within budget (true when nothing was timed)
+  double budget_ms = 0.0;  // a third of the sensor period (DESIGN.md)
+  // DESIGN.md / issue 7: median latency <= budget_ms and p99 <= the whole sensor period
+  // (3 budget_ms); true when nothing was timed.
+  bool budget_met = true;
+  double period_ms() const { return 3.0 * budget_ms; }
+
+  // gaitbench run --inject-outliers: whether the tracker followed the corrupted frames. Those
+  // frames are left out of every accuracy figure above (joints, PCK, angles, cycles, Zeni events).
+  std::optional<OutlierScore> outliers;
 
   std::string message;  // what was scored and anything worth knowing (warnings)
 
-  std::string brief() const;  // one line: MPJPE, PA-MPJPE, detection, angle MAE, latency
+  std::string brief() const;  // one line: MPJPE, PA-MPJPE, detection, angle MAE, latency,
+                              // outliers
   std::string full() const;   // every figure, a table per section
 };
 
@@ -180,6 +189,10 @@ struct ScoreReport {
 // of sensor k (nearest 0.0333)"; rows numbered as in the file: the first data row is 2), or when
 // two rows fall on the same frame.
 ScoreReport score(const TrackerRun& run, const ScoreOptions& options = {});
+
+// The latency budget (DESIGN.md, issue 7): median <= budget_ms and p99 <= the sensor period,
+// 3 budget_ms. True when nothing was timed (a figure is NaN) or there is no budget.
+bool latency_budget_met(double median_ms, double p99_ms, double budget_ms);
 
 // Building blocks, exposed for tests and for the report.
 ErrorStats error_stats(std::vector<double> values);  // empty -> n 0, NaN figures

@@ -75,6 +75,34 @@ struct StripFrame {
   sim::DepthImageMm depth_mm;
 };
 
+// One depth frame of the scored sensor that `gaitbench run --inject-outliers` corrupted
+// (bench/harness/outlier_injection.h): what the corruption did to each joint's surface.
+struct InjectedFrame {
+  int64_t frame = 0;
+  sim::Stamp stamp;
+  // Per joint, how far the corruption moved the depth reading of the joint's surface point in 3D
+  // (along the viewing ray), m; 0 where it left that point alone (outside a corrupted region).
+  std::array<double, sim::kJointCount> displacement_m{};
+  // The way it moved that point, a unit vector in the rollator frame (along the viewing ray, away
+  // from the camera for a positive depth error); zero where the sign is random (spikes).
+  std::array<Eigen::Vector3d, sim::kJointCount> direction_R;
+};
+
+// The outlier injection of a run and the tracker's twin on the clean stream, for scoring whether
+// the tracker followed each corrupted frame (bench/metrics/outlier_score.h).
+struct OutlierInjection {
+  std::string kind;                   // shift | region | spikes
+  double depth_m = 0.0;               // depth error of a corrupted reading, m (signed: + = farther)
+  double follow_fraction = 0.5;       // followed: a joint moved by more than this share of its
+                                      // displacement against the twin
+  int follow_window = 1;              // frames after the injected one also judged
+  std::vector<InjectedFrame> frames;  // in time order
+  // What a second instance of the same tracker, fed the identical stream without the corruption,
+  // estimated at the frames the scorer compares (each injected frame, the one before, and the
+  // follow window after).
+  EstimateTable clean;
+};
+
 // Everything one tracker did on one sequence: what the scorer scores, the results directory
 // holds and the report draws.
 struct TrackerRun {
@@ -85,6 +113,7 @@ struct TrackerRun {
   std::vector<LatencySample> latency;  // empty when scored from a file (gaitbench score)
   double budget_ms = 0.0;              // a third of the sensor period (DESIGN.md)
   std::vector<StripFrame> strip;
+  std::optional<OutlierInjection> outliers;  // gaitbench run --inject-outliers only
 };
 
 }  // namespace gaitbench::bench
