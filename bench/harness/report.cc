@@ -8,6 +8,7 @@
 #include "bench/harness/report_data.h"
 #include "bench/harness/report_strip.h"
 #include "bench/harness/svg_plot.h"
+#include "bench/metrics/score.h"
 #include "datasets/file_util.h"
 #include "sim/core/errors.h"
 
@@ -90,15 +91,27 @@ std::string reference_badge(const RunView& v) {
                      : "";
 }
 
-// Whether the latency budget was met: results.json's budget_met, else p95 within budget.
+// Whether the latency budget was met (issue 7: median within budget_ms, p99 within the sensor
+// period): results.json's budget_met when it was written by that rule ("budget_rule"), else
+// judged anew from its median and p99 (older files meant p95 <= budget_ms).
 std::string budget_verdict(const json& r) {
   const json* met = find(r, {"budget_met"});
-  const double budget = number(r, {"budget_ms"});
-  const double p95 = number(r, {"latency_ms", "p95"});
-  if (!std::isfinite(p95)) return "<span class=\"muted\">not timed</span>";
-  bool ok = std::isfinite(budget) && p95 <= budget;
-  if (met != nullptr && met->is_boolean()) ok = met->get<bool>();
+  const double median = number(r, {"latency_ms", "median"});
+  const double p99 = number(r, {"latency_ms", "p99"});
+  if (!std::isfinite(median) || !std::isfinite(p99)) {
+    return "<span class=\"muted\">not timed</span>";
+  }
+  bool ok = latency_budget_met(median, p99, number(r, {"budget_ms"}));
+  if (find(r, {"budget_rule"}) != nullptr && met != nullptr && met->is_boolean()) {
+    ok = met->get<bool>();
+  }
   return ok ? "<span class=\"ok\">met</span>" : "<span class=\"bad\">missed</span>";
+}
+
+// The budget as a rule: "median <= 11.1 ms, p99 <= 33.3 ms".
+std::string budget_rule(const json& r) {
+  const double budget = number(r, {"budget_ms"});
+  return "median &le; " + fig(budget, 1) + " ms, p99 &le; " + fig(3.0 * budget, 1) + " ms";
 }
 
 // A table from a header row and body rows of already-escaped cells; columns after the first are
@@ -124,6 +137,9 @@ std::string table(const std::vector<std::string>& head,
 
 std::string comparison(const std::vector<RunView>& views) {
   std::vector<std::vector<std::string>> rows;
+  bool any_outliers = false;
+  for (const RunView& v : views)
+    any_outliers = any_outliers || find(v.entry->results, {"outliers"}) != nullptr;
   for (const RunView& v : views) {
     const json& r = v.entry->results;
     rows.push_back({
@@ -141,16 +157,33 @@ std::string comparison(const std::vector<RunView>& views) {
         fig(number(r, {"budget_ms"}), 1),
         budget_verdict(r),
     });
+    if (any_outliers) {
+      rows.back().push_back(find(r, {"outliers"}) == nullptr
+                                ? "–"
+                                : fig(number(r, {"outliers", "followed"}), 0) + " + " +
+                                      fig(number(r, {"outliers", "disturbed"}), 0) + " / " +
+                                      fig(number(r, {"outliers", "injected"}), 0));
+    }
   }
   std::string out = "<section id=\"comparison\"><h2>Comparison</h2>";
   out +=
       "<p>Every run in this report, one tracker on one sequence a row. Errors are in mm over "
       "the frames where the joint is seen by the scored sensor; detection is the share of "
       "those joint estimates given; latency is one <code>process()</code> call, against the "
-      "budget of a third of the sensor period.</p>";
-  out += table({"tracker", "scene", "sensor", "frames", "detection", "MPJPE mm", "PA-MPJPE mm",
-                "PCK 50 mm", "PCK 100 mm", "latency median ms", "p99 ms", "budget ms", "budget"},
-               rows, "comparison");
+      "budget: median within a third of the sensor period (budget ms), p99 within the whole "
+      "period.";
+  if (any_outliers) {
+    out +=
+        " Outliers: corrupted depth frames the harness injected, followed + disturbed of "
+        "injected (left out of the accuracy figures; see each run).";
+  }
+  out += "</p>";
+  std::vector<std::string> head = {
+      "tracker",  "scene",       "sensor",    "frames",     "detection",
+      "MPJPE mm", "PA-MPJPE mm", "PCK 50 mm", "PCK 100 mm", "latency median ms",
+      "p99 ms",   "budget ms",   "budget"};
+  if (any_outliers) head.push_back("outliers followed");
+  out += table(head, rows, "comparison");
   // The error of every scored joint estimate, run by run.
   svg::BoxPlot box;
   box.frame.title = "Joint position error per run (all scored joints)";
@@ -180,7 +213,6 @@ std::string comparison(const std::vector<RunView>& views) {
 std::string summary_table(const RunView& v) {
   const json& r = v.entry->results;
   const TrackerRun& run = v.entry->run;
-  const double budget = number(r, {"budget_ms"});
   std::vector<std::vector<std::string>> rows = {
       {"frames scored / with an estimate",
        fig(number(r, {"frames", "total"}), 0) + " / " + fig(number(r, {"frames", "estimated"}), 0)},
@@ -194,8 +226,15 @@ std::string summary_table(const RunView& v) {
                                                fig(number(r, {"latency_ms", "p95"}), 2) + " / " +
                                                fig(number(r, {"latency_ms", "p99"}), 2) + " / " +
                                                fig(number(r, {"latency_ms", "max"}), 2) + " ms"},
-      {"latency budget", fig(budget, 2) + " ms, " + budget_verdict(r)},
+      {"latency budget", budget_rule(r) + ": " + budget_verdict(r)},
   };
+  if (find(r, {"outliers"}) != nullptr) {
+    rows.push_back({"corrupted frames injected / followed / disturbed / rejected",
+                    fig(number(r, {"outliers", "injected"}), 0) + " / " +
+                        fig(number(r, {"outliers", "followed"}), 0) + " / " +
+                        fig(number(r, {"outliers", "disturbed"}), 0) + " / " +
+                        fig(number(r, {"outliers", "rejected"}), 0)});
+  }
   if (!run.truth.sensor_type.empty() || run.truth.rate_hz > 0) {
     rows.insert(rows.begin(), {"sensor", esc(v.sensor) + " (" + esc(run.truth.sensor_type) + ", " +
                                              fig(run.truth.rate_hz, 0) + " Hz)"});
@@ -441,15 +480,66 @@ std::string latency(const RunView& v, int colour) {
   h.series.push_back(std::move(s));
   const double budget =
       std::isfinite(number(r, {"budget_ms"})) ? number(r, {"budget_ms"}) : run.budget_ms;
-  if (budget > 0) h.lines.push_back({true, budget, "budget " + fig(budget, 1) + " ms"});
+  if (budget > 0) {
+    h.lines.push_back({true, budget, "budget " + fig(budget, 1) + " ms (median)"});
+    h.lines.push_back({true, 3.0 * budget, "period " + fig(3.0 * budget, 1) + " ms (p99)"});
+  }
   const double median = number(r, {"latency_ms", "median"});
   const double p99 = number(r, {"latency_ms", "p99"});
   if (std::isfinite(median)) h.lines.push_back({true, median, "median", "#555555", true});
   if (std::isfinite(p99)) h.lines.push_back({true, p99, "p99", "#555555", true});
   out +=
       "<p>Each <code>process()</code> call on a steady clock, the tracker on its own core. "
-      "Budget: a third of the sensor period.</p>";
+      "Budget (DESIGN.md, issue 7): the median within a third of the sensor period and the "
+      "p99 within the whole period.</p>";
   out += "<div class=\"plots\">" + svg::render(h) + "</div>";
+  return out;
+}
+
+// The corrupted frames of --inject-outliers, one row each, from results.json's "outliers".
+std::string outliers(const RunView& v) {
+  const json* o = find(v.entry->results, {"outliers"});
+  if (o == nullptr || !o->is_object()) return "";
+  const double depth_mm = 1000.0 * number(*o, {"depth_m"});
+  const double fraction = number(*o, {"follow_fraction"});
+  std::string out = "<h3>Corrupted frames</h3><p>The harness corrupted " +
+                    fig(number(*o, {"injected"}), 0) + " depth frames of " + esc(v.sensor) + " (" +
+                    esc(text(*o, {"kind"})) + ", " + fig(depth_mm, 0) +
+                    " mm in depth) and ran a twin of the tracker on the clean frames. A frame is "
+                    "<b>followed</b> when some joint's estimate moved, against the twin's, by "
+                    "more than " +
+                    fig(fraction, 2) +
+                    " of the displacement the corruption gave that joint's surface, the way it "
+                    "moved it (on the frame or the next " +
+                    fig(number(*o, {"follow_window"}), 0) +
+                    "); <b>disturbed</b> when it moved that much some other way; otherwise "
+                    "<b>rejected</b> (an empty estimate too). These frames are left out of the "
+                    "accuracy figures above.</p>";
+  std::vector<std::vector<std::string>> rows;
+  const json* frames = find(*o, {"frames"});
+  if (frames != nullptr && frames->is_array()) {
+    for (const json& f : *frames) {
+      const std::string outcome = text(f, {"outcome"});
+      const char* cls = outcome == "rejected" || outcome == "unaffected" ? "ok" : "bad";
+      std::string extras;
+      const json* x = find(f, {"extras"});
+      if (x != nullptr && x->is_object()) {
+        for (const auto& [name, value] : x->items()) {
+          extras += (extras.empty() ? "" : ", ") + esc(name) + " " +
+                    fig(value.is_number() ? value.get<double>() : kNaN, 3);
+        }
+      }
+      rows.push_back({fig(number(f, {"frame"}), 0), fig(number(f, {"t_s"}), 3),
+                      std::string("<span class=\"") + cls + "\">" + esc(outcome) + "</span>",
+                      fig(number(f, {"jump_mm"}), 1), fig(number(f, {"ratio"}), 2),
+                      fig(number(f, {"along_ratio"}), 2), esc(text(f, {"joint"})),
+                      fig(number(f, {"displacement_mm"}), 1), fig(number(f, {"error_mm"}), 1),
+                      fig(number(f, {"clean_error_mm"}), 1), extras.empty() ? "–" : extras});
+    }
+  }
+  out += table({"frame", "t s", "outcome", "jump mm", "jump / displacement", "along / displacement",
+                "joint", "displacement mm", "error mm", "clean error mm", "tracker extras"},
+               rows);
   return out;
 }
 
@@ -473,6 +563,7 @@ std::string run_section(const RunView& v, size_t k, const ReportOptions& options
   out += angle_tables(v);
   out += gait_tables(v);
   out += latency(v, colour);
+  out += outliers(v);
   out += "</section>";
   return out;
 }

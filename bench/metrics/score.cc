@@ -439,7 +439,6 @@ ScoreReport score(const TrackerRun& run, const ScoreOptions& options) {
   std::vector<double> all_errors, pa_errors;
   std::vector<Eigen::Vector3d> est_pts, true_pts;
   for (size_t f = 0; f < frames.size(); ++f) {
-    if (injected[f]) continue;
     const TruthFrame& tf = frames[f];
     const EstimateRow* row = row_of(f);
     if (row != nullptr) {
@@ -448,6 +447,7 @@ ScoreReport score(const TrackerRun& run, const ScoreOptions& options) {
       for (const auto& a : row->angles_deg) any = any || a.has_value();
       if (any) ++report.frames_estimated;
     }
+    if (injected[f]) continue;  // counted as estimated, not scored
     est_pts.clear();
     true_pts.clear();
     for (size_t j = 0; j < static_cast<size_t>(sim::kJointCount); ++j) {
