@@ -90,7 +90,7 @@ std::vector<int64_t> choose_outlier_frames(const OutlierParams& params, uint64_t
                                            const std::vector<int64_t>& frames,
                                            const std::vector<sim::Stamp>& stamps) {
   params.validate();
-  const int min_gap = params.follow_window + 2;  // in scored frames
+  const int min_gap = params.follow_window + 1;  // in scored frames
   std::vector<int64_t> chosen;
   if (!params.frames.empty()) {
     std::vector<int64_t> wanted = params.frames;

@@ -46,7 +46,8 @@ struct OutlierParams {
                                  // displacement the corruption gave it (ours: half way)
   int follow_window = 1;  // frames after the injected one judged too (a tracker answering one
                           // frame late still follows); injected frames are at least
-                          // follow_window + 2 scored frames apart
+                          // follow_window + 1 scored frames apart (the window and the
+                          // frame before the next one stay clean)
 
   bool enabled() const { return count > 0 || !frames.empty(); }
   // Throws sim::ParamError naming the field.
@@ -62,7 +63,7 @@ std::vector<int64_t> parse_frame_list(const std::string& text);
 // The frames to corrupt, among the scored sensor's `frames` (frame numbers, in time order, with
 // their `stamps`): `params.frames` checked against them, or `params.count` frames after the
 // warm-up, one per equal stretch of the sequence at a place drawn from the seed. sim::InputError
-// when a listed frame is not there, two are closer than follow_window + 2 frames, or the count does
+// when a listed frame is not there, two are closer than follow_window + 1 frames, or the count does
 // not fit.
 std::vector<int64_t> choose_outlier_frames(const OutlierParams& params, uint64_t seed,
                                            const std::vector<int64_t>& frames,
