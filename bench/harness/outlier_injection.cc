@@ -42,6 +42,7 @@ void OutlierParams::validate() const {
   }
   if (!(warmup_s >= 0.0)) throw sim::ParamError("warmup_s", "must be >= 0");
   if (!(follow_fraction > 0.0)) throw sim::ParamError("follow_fraction", "must be > 0");
+  if (!(disturb_fraction > 0.0)) throw sim::ParamError("disturb_fraction", "must be > 0");
   if (follow_window < 0) throw sim::ParamError("follow_window", "must be >= 0");
 }
 

@@ -44,6 +44,12 @@ struct OutlierParams {
   double warmup_s = 1.0;         // s; count-chosen frames come after this (trackers initialise)
   double follow_fraction = 0.5;  // a joint "followed" when it moved by more than this share of the
                                  // displacement the corruption gave it (ours: half way)
+  double disturb_fraction = 1.0;  // "disturbed" when a joint moved by more than this share of its
+                                  // displacement some other way: a tracker that rejects a frame
+                                  // coasts and drifts from its twin by up to a swinging foot's
+                                  // motion in a frame or two (up to 56 mm on the shipped scene
+                                  // with the gate against 80 mm), so only more than the whole
+                                  // displacement counts (ours)
   int follow_window = 1;  // frames after the injected one judged too (a tracker answering one
                           // frame late still follows); injected frames are at least
                           // follow_window + 1 scored frames apart (the window and the

@@ -510,9 +510,11 @@ std::string outliers(const RunView& v) {
                     "more than " +
                     fig(fraction, 2) +
                     " of the displacement the corruption gave that joint's surface, the way it "
-                    "moved it (on the frame or the next " +
+                    "moved it (on the frame or up to " +
                     fig(number(*o, {"follow_window"}), 0) +
-                    "); <b>disturbed</b> when it moved that much some other way; otherwise "
+                    " frames after); <b>disturbed</b> when it moved more than " +
+                    fig(number(*o, {"disturb_fraction"}), 2) +
+                    " of it some other way; otherwise "
                     "<b>rejected</b> (an empty estimate too). These frames are left out of the "
                     "accuracy figures above.</p>";
   std::vector<std::vector<std::string>> rows;

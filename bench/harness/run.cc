@@ -608,6 +608,7 @@ std::vector<TrackerRun> run_pipeline(Prepared& prepared, Prepared* twins, const 
       o.kind = outlier_kind_name(options.outliers.kind);
       o.depth_m = options.outliers.depth_m;
       o.follow_fraction = options.outliers.follow_fraction;
+      o.disturb_fraction = options.outliers.disturb_fraction;
       o.follow_window = options.outliers.follow_window;
       o.frames = source.injected;
       for (EstimateRow& row : clean[k].rows) {

@@ -50,6 +50,7 @@ std::optional<OutlierScore> score_outliers(const TrackerRun& run) {
   s.kind = inj.kind;
   s.depth_m = inj.depth_m;
   s.follow_fraction = inj.follow_fraction;
+  s.disturb_fraction = inj.disturb_fraction;
   s.follow_window = inj.follow_window;
   s.max_jump_mm = kNaN;
   s.max_ratio = kNaN;
@@ -127,7 +128,7 @@ std::optional<OutlierScore> score_outliers(const TrackerRun& run) {
     } else if (fs.judged_joints > 0 && fs.along_ratio > inj.follow_fraction) {
       fs.outcome = "followed";
       ++s.followed;
-    } else if (fs.judged_joints > 0 && fs.ratio > inj.follow_fraction) {
+    } else if (fs.judged_joints > 0 && fs.ratio > inj.disturb_fraction) {
       fs.outcome = "disturbed";
       ++s.disturbed;
     } else {

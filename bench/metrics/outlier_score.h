@@ -16,8 +16,10 @@
 //                 u_j the way the corruption moved joint j's surface, along its viewing ray)
 //   followed    = along_ratio > follow_fraction (0.5: the estimate went more than half way with the
 //                 corrupted surface; for spikes, whose sign is random, ratio > follow_fraction);
-//   disturbed   = not followed, but ratio > follow_fraction: the corruption threw the estimate
-//                 off some other way (a lost track restarted, sides swapped);
+//   disturbed   = not followed, but ratio > disturb_fraction (1: more than the whole displacement,
+//                 since a tracker that rejects the frame coasts and drifts from its twin by a
+//                 swinging foot's motion): the corruption threw the estimate off some other way
+//                 (a lost track restarted, the next frame rejected too);
 //   rejected    = neither, including an empty estimate (nothing to follow with);
 //   unaffected  = no joint's surface was displaced (a `region` away from the body).
 // The oracle trackers read no depth: their move is 0, never followed.
@@ -52,6 +54,7 @@ struct OutlierScore {
   std::string kind;
   double depth_m = 0.0;
   double follow_fraction = 0.5;
+  double disturb_fraction = 1.0;
   int follow_window = 1;
   int injected = 0;
   int followed = 0;

@@ -78,6 +78,7 @@ json outliers_to_json(const OutlierScore& o) {
   return {{"kind", o.kind},
           {"depth_m", o.depth_m},
           {"follow_fraction", o.follow_fraction},
+          {"disturb_fraction", o.disturb_fraction},
           {"follow_window", o.follow_window},
           {"injected", o.injected},
           {"followed", o.followed},
@@ -95,6 +96,7 @@ OutlierScore outliers_from_json(const json& j, const std::string& name) {
   o.kind = j.value("kind", std::string());
   o.depth_m = opt_number(j, "depth_m");
   o.follow_fraction = opt_number(j, "follow_fraction");
+  o.disturb_fraction = opt_number(j, "disturb_fraction");
   o.follow_window = j.value("follow_window", 1);
   o.injected = rd.integer(j, "injected", "outliers");
   o.followed = rd.integer(j, "followed", "outliers");

@@ -7,7 +7,8 @@
 // "message"; "period_ms" and "budget_rule" (budget_met = median <= budget_ms and p99 <=
 // period_ms; a file without budget_rule is judged anew on reading, its old budget_met being
 // p95 <= budget_ms); "outliers" (gaitbench run --inject-outliers, bench/metrics/outlier_score.h):
-// {kind, depth_m, follow_fraction, follow_window, injected, followed, disturbed, rejected,
+// {kind, depth_m, follow_fraction, disturb_fraction, follow_window, injected, followed, disturbed,
+// rejected,
 //  unaffected, max_jump_mm, max_ratio, frames: [{frame, t_s, outcome, followed, estimated,
 //  judged_joints, jump_mm, ratio, along_ratio, joint, displacement_mm, error_mm, clean_error_mm,
 //  extras}]}.

@@ -95,6 +95,7 @@ struct OutlierInjection {
   double depth_m = 0.0;               // depth error of a corrupted reading, m (signed: + = farther)
   double follow_fraction = 0.5;       // followed: a joint moved by more than this share of its
                                       // displacement against the twin
+  double disturb_fraction = 1.0;      // disturbed: moved by more than this share some other way
   int follow_window = 1;              // frames after the injected one also judged
   std::vector<InjectedFrame> frames;  // in time order
   // What a second instance of the same tracker, fed the identical stream without the corruption,

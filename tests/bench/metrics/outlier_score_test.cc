@@ -43,7 +43,7 @@ TEST(OutlierScoreTest, FollowedDisturbedAndRejectedByTheRule) {
   TrackerRun run = run_with_injection();
   auto& rows = run.estimates.rows;
   rows[40].p_RJ[kToe]->x() -= 0.06;          // 0.75 of the way with the corruption: followed
-  rows[80].p_RJ[kToe]->y() += 0.06;          // as far, sideways: disturbed
+  rows[80].p_RJ[kToe]->y() += 0.1;           // farther than the displacement, sideways: disturbed
   rows[121].p_RJ[kToe]->x() -= 0.03;         // the next frame, 0.375 of the way: rejected
   for (auto& p : rows[160].p_RJ) p.reset();  // nothing estimated: rejected
   const auto s = score_outliers(run);
@@ -52,19 +52,22 @@ TEST(OutlierScoreTest, FollowedDisturbedAndRejectedByTheRule) {
   EXPECT_EQ(s->followed, 1);
   EXPECT_EQ(s->disturbed, 1);
   EXPECT_EQ(s->rejected, 2);
-  EXPECT_NEAR(s->max_jump_mm, 60.0, 1e-6);
+  EXPECT_NEAR(s->max_jump_mm, 100.0, 1e-6);
   ASSERT_EQ(s->frames.size(), 4u);
   EXPECT_EQ(s->frames[0].outcome, "followed");
   EXPECT_EQ(s->frames[0].joint, "toe_l");
   EXPECT_NEAR(s->frames[0].along_ratio, 0.75, 1e-9);
   EXPECT_NEAR(s->frames[0].displacement_mm, 80.0, 1e-9);
-  EXPECT_NEAR(s->frames[1].ratio, 0.75, 1e-9);
+  EXPECT_NEAR(s->frames[1].ratio, 1.25, 1e-9);
   EXPECT_NEAR(s->frames[1].along_ratio, 0.0, 1e-9);
   EXPECT_EQ(s->frames[1].outcome, "disturbed");
   EXPECT_NEAR(s->frames[2].jump_mm, 30.0, 1e-6);  // seen in the follow window
   EXPECT_EQ(s->frames[2].outcome, "rejected");
   EXPECT_FALSE(s->frames[3].estimated);
   EXPECT_EQ(s->frames[3].outcome, "rejected");
+  // Sideways by less than the displacement: what coasting through the frame costs, rejected.
+  rows[80].p_RJ[kToe]->y() -= 0.04;
+  EXPECT_EQ(score_outliers(run)->frames[1].outcome, "rejected");
   // The same move a frame late with no follow window is not judged.
   run.outliers->follow_window = 0;
   rows[121].p_RJ[kToe]->x() -= 0.05;
