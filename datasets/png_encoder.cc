@@ -3,6 +3,10 @@
 #include <isa-l/crc.h>
 #include <isa-l/igzip_lib.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cstring>
@@ -46,6 +50,24 @@ uint32_t level_buf_size(int level) {
   }
 }
 
+// Native little-endian 16-bit samples to PNG's big-endian bytes, `count` of them: eight at a time
+// with SSE2 (x86-64's baseline; GCC's -O2 left the byte-by-byte loop scalar, a tenth of the
+// encoder's time on Kinect depth).
+void swap_bytes16(const uint8_t* src, size_t count, uint8_t* out) {
+  size_t i = 0;
+#if defined(__SSE2__)
+  for (; i + 8 <= count; i += 8) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(src + 2 * i));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 2 * i),
+                     _mm_or_si128(_mm_srli_epi16(v, 8), _mm_slli_epi16(v, 8)));
+  }
+#endif
+  for (; i < count; ++i) {
+    out[2 * i] = src[2 * i + 1];
+    out[2 * i + 1] = src[2 * i];
+  }
+}
+
 // One row of 16-bit samples, filtered over PNG's big-endian bytes: byte 2k of the big-endian row
 // is src[2k + 1], byte 2k + 1 is src[2k] (native little-endian samples). `prev` is the row above,
 // null for the first (PNG takes it as zeros).
@@ -70,10 +92,7 @@ void filter_row16(const uint8_t* src, const uint8_t* prev, size_t row_bytes, siz
     return;
   }
   // None, and Up on the first row.
-  for (size_t i = 0; i < row_bytes; i += 2) {
-    out[i] = src[i + 1];
-    out[i + 1] = src[i];
-  }
+  swap_bytes16(src, row_bytes / 2, out);
 }
 
 void filter_row8(const uint8_t* src, const uint8_t* prev, size_t row_bytes, size_t bpp,

@@ -38,7 +38,7 @@ struct DepthModelState {
   ProjectorWarpScratch warp;  // Kinect shadows: the projector's view warped from the camera's
   DepthImageF projector;
   DepthImageF cropped_depth;  // the sensor's own columns of a render made wider for the warp
-  LabelImage cropped_labels;
+                              // (its labels are cropped straight into the DepthFrame)
   TofSr4000Frame tof;
   DepthImageF clean_native;  // time of flight: the clean depth at the sensor's own resolution
   LabelImage labels_native;  // (supersampled renders are sampled at each pixel's centre)

@@ -569,20 +569,24 @@ void Simulator::apply_depth_model(const CleanDepth& clean, DepthModelState& scra
   out.stamp = clean.stamp;
   const DepthImageF* depth = &clean.camera.depth;
   const LabelImage* labels = &clean.camera.labels;
+  const bool warped_shadows = model.kinect && model.kinect->params().active_effects().shadows &&
+                              !options_.render_projector_view;
   if (model.shadow_margin_px > 0) {
-    crop_columns(clean.camera.depth, info.camera.width, scratch.cropped_depth);
-    crop_columns(clean.camera.labels, info.camera.width, scratch.cropped_labels);
+    // The labels straight into the frame; the depth by the warp, as it reads each row.
+    crop_columns(clean.camera.labels, info.camera.width, out.labels);
+    if (!warped_shadows) crop_columns(clean.camera.depth, info.camera.width, scratch.cropped_depth);
     depth = &scratch.cropped_depth;
-    labels = &scratch.cropped_labels;
+    labels = &out.labels;
   }
   if (model.kinect) {
     const DepthImageF* projector = &clean.projector.depth;
-    if (model.kinect->params().active_effects().shadows && !options_.render_projector_view) {
+    if (warped_shadows) {
       // Shadows: what the projector, one baseline to the camera's right, cannot light.
       const ProjectorWarpParams warp{.fx_px = model.kinect->projector_camera().fx,
                                      .baseline_m = model.kinect->params().baseline_m,
                                      .width_px = info.camera.width};
-      warp_to_projector(clean.camera.depth, warp, scratch.warp, scratch.projector);
+      warp_to_projector(clean.camera.depth, warp, scratch.warp, scratch.projector,
+                        model.shadow_margin_px > 0 ? &scratch.cropped_depth : nullptr);
       projector = &scratch.projector;
     }
     RandomStream rng(scene_.seed, model.noise_key, static_cast<uint64_t>(clean.index));
@@ -598,10 +602,12 @@ void Simulator::apply_depth_model(const CleanDepth& clean, DepthModelState& scra
     depth = &scratch.clean_native;
     labels = &scratch.labels_native;
   }
-  if (out.labels.width() != labels->width() || out.labels.height() != labels->height()) {
-    out.labels.resize(labels->width(), labels->height());
+  if (labels != &out.labels) {
+    if (out.labels.width() != labels->width() || out.labels.height() != labels->height()) {
+      out.labels.resize(labels->width(), labels->height());
+    }
+    std::copy(labels->data(), labels->data() + labels->size(), out.labels.data());
   }
-  std::copy(labels->data(), labels->data() + labels->size(), out.labels.data());
   compute_visibility(info, clean.X_WC, clean.state, *depth, *labels, out);
 }
 

@@ -79,6 +79,17 @@ inline bool steps_right(const float* __restrict q, const float* __restrict x) {
   return bad == 0;
 }
 
+// `count` copies of +infinity from `row`, in fixed blocks the -O2 vectoriser takes (std::fill_n's
+// loop of unknown trip count stays scalar there: a tenth of the warp on the reference scene).
+inline void fill_infinity(float* __restrict row, int count) {
+  constexpr float kInfinity = std::numeric_limits<float>::infinity();
+  int i = 0;
+  for (; i + kWarpBlock <= count; i += kWarpBlock) {
+    for (int k = 0; k < kWarpBlock; ++k) row[i + k] = kInfinity;
+  }
+  for (; i < count; ++i) row[i] = kInfinity;
+}
+
 // An isolated pixel: its footprint is about one projector pixel wide, so it fills its nearest
 // column.
 inline void fill_own_column(float* p_row, int width, float x, float q) {
@@ -89,13 +100,19 @@ inline void fill_own_column(float* p_row, int width, float x, float q) {
 }  // namespace
 
 void warp_to_projector(const DepthImageF& camera_depth_m, const ProjectorWarpParams& params,
-                       ProjectorWarpScratch& scratch, DepthImageF& projector_depth_m) {
+                       ProjectorWarpScratch& scratch, DepthImageF& projector_depth_m,
+                       DepthImageF* camera_cropped_m) {
   params.validate();
   const int camera_width = camera_depth_m.width();
   const int width = params.width_px > 0 ? params.width_px : camera_width;
   const int height = camera_depth_m.height();
   if (projector_depth_m.width() != width || projector_depth_m.height() != height) {
     projector_depth_m.resize(width, height, 0.0f);
+  }
+  const int cropped_width = std::min(width, camera_width);
+  if (camera_cropped_m != nullptr &&
+      (camera_cropped_m->width() != cropped_width || camera_cropped_m->height() != height)) {
+    camera_cropped_m->resize(cropped_width, height, 0.0f);
   }
   const auto n = static_cast<size_t>(camera_width);
   if (scratch.q.size() != n) {
@@ -111,7 +128,8 @@ void warp_to_projector(const DepthImageF& camera_depth_m, const ProjectorWarpPar
   for (int v = 0; v < height; ++v) {
     const float* z_row = camera_depth_m.row(v);
     float* p_row = projector_depth_m.row(v);
-    std::fill_n(p_row, width, kInfinity);  // no surface that could shadow anything
+    if (camera_cropped_m != nullptr) std::copy_n(z_row, cropped_width, camera_cropped_m->row(v));
+    fill_infinity(p_row, width);  // no surface that could shadow anything
     int u0 = 0;
     for (; u0 + kWarpBlock <= camera_width; u0 += kWarpBlock) {
       warp_block<kWarpBlock>(z_row + u0, u0, shift, q + u0, x + u0);

@@ -55,8 +55,11 @@ struct ProjectorWarpScratch {
 // Writes into `projector_depth_m` (resized to width_px by the camera image's height when it
 // differs; no allocation otherwise) the optical depth of the nearest surface folding back over
 // each projector pixel, +infinity where none does (see above). `camera_depth_m` is metres along
-// the optical axis, 0 = nothing hit.
+// the optical axis, 0 = nothing hit. With `camera_cropped_m`, also writes into it (sized likewise)
+// the camera image's first width_px columns, each row copied while the warp has it in cache: the
+// sensor's own image of a render made wider for the warp, without a second pass over the render.
 void warp_to_projector(const DepthImageF& camera_depth_m, const ProjectorWarpParams& params,
-                       ProjectorWarpScratch& scratch, DepthImageF& projector_depth_m);
+                       ProjectorWarpScratch& scratch, DepthImageF& projector_depth_m,
+                       DepthImageF* camera_cropped_m = nullptr);
 
 }  // namespace gaitbench::sim
