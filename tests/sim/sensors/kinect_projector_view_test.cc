@@ -87,6 +87,38 @@ TEST(KinectProjectorViewTest, InclinedOccluderIsInterpolatedInInverseDepth) {
   EXPECT_EQ(covered, 19);
 }
 
+TEST(KinectProjectorViewTest, CopiesTheSensorColumnsOfAWiderCameraImage) {
+  // A camera image 40 columns wider than the projector's, with a box near its right edge; every
+  // value distinct so a misplaced column shows.
+  constexpr int kWide = kWidth + 40;
+  DepthImageF camera(kWide, kHeight, 2.0f);
+  for (int v = 0; v < kHeight; ++v) {
+    for (int u = 0; u < kWide; ++u) camera.at(u, v) = 2.0f + 0.001f * static_cast<float>(u + v);
+    for (int u = kWidth + 5; u < kWidth + 20; ++u) camera.at(u, v) = 1.0f;
+  }
+  ProjectorWarpParams params = warp_params();
+  params.width_px = kWidth;
+  ProjectorWarpScratch scratch;
+  DepthImageF alone;
+  warp_to_projector(camera, params, scratch, alone);
+  DepthImageF with_copy;
+  DepthImageF cropped(3, 3, 0.0f);  // resized by the warp
+  warp_to_projector(camera, params, scratch, with_copy, &cropped);
+  ASSERT_EQ(cropped.width(), kWidth);
+  ASSERT_EQ(cropped.height(), kHeight);
+  for (int v = 0; v < kHeight; ++v) {
+    for (int u = 0; u < kWidth; ++u) ASSERT_EQ(cropped.at(u, v), camera.at(u, v)) << u << "," << v;
+  }
+  // The projector's view does not depend on the copy, and the box beyond the edge is in it.
+  ASSERT_EQ(with_copy.width(), kWidth);
+  bool box_seen = false;
+  for (size_t i = 0; i < alone.size(); ++i) {
+    ASSERT_EQ(alone.data()[i], with_copy.data()[i]);
+    box_seen = box_seen || alone.data()[i] < 1.5f;
+  }
+  EXPECT_TRUE(box_seen);
+}
+
 TEST(KinectProjectorViewTest, RejectsBadParams) {
   DepthImageF camera(8, 8, 1.0f);
   DepthImageF projector;
