@@ -17,24 +17,34 @@ namespace {
 
 constexpr std::array<uint8_t, 8> kSignature = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 
-void put_u32(std::vector<uint8_t>& out, uint32_t v) {
-  const uint8_t b[4] = {static_cast<uint8_t>(v >> 24), static_cast<uint8_t>(v >> 16),
-                        static_cast<uint8_t>(v >> 8), static_cast<uint8_t>(v)};
-  out.insert(out.end(), b, b + 4);
-}
+// Appends to a buffer sized beforehand (PngEncoder's file_, which only grows: a vector cleared and
+// refilled would zero its bytes again for every image, half a millisecond a Kinect frame).
+struct ByteWriter {
+  uint8_t* data;
+  size_t end = 0;
 
-// A chunk whose type and data sit at out[type_begin..): appends the CRC-32 of both (ISA-L's
-// crc32_gzip_refl is the CRC of zlib and the PNG specification).
-void close_chunk(std::vector<uint8_t>& out, size_t type_begin) {
-  put_u32(out, crc32_gzip_refl(0, out.data() + type_begin, out.size() - type_begin));
-}
-
-void open_chunk(std::vector<uint8_t>& out, const char type[4], uint32_t length,
-                size_t& type_begin) {
-  put_u32(out, length);
-  type_begin = out.size();
-  out.insert(out.end(), type, type + 4);
-}
+  void put(const void* bytes, size_t n) {
+    std::memcpy(data + end, bytes, n);
+    end += n;
+  }
+  void put_u32(uint32_t v) {
+    const uint8_t b[4] = {static_cast<uint8_t>(v >> 24), static_cast<uint8_t>(v >> 16),
+                          static_cast<uint8_t>(v >> 8), static_cast<uint8_t>(v)};
+    put(b, 4);
+  }
+  // Length and type of a chunk; returns where its type begins.
+  size_t open_chunk(const char type[4], uint32_t length) {
+    put_u32(length);
+    const size_t type_begin = end;
+    put(type, 4);
+    return type_begin;
+  }
+  // The CRC-32 of a chunk's type and data, at data[type_begin, end) (ISA-L's crc32_gzip_refl is
+  // the CRC of zlib and the PNG specification).
+  void close_chunk(size_t type_begin) {
+    put_u32(crc32_gzip_refl(0, data + type_begin, end - type_begin));
+  }
+};
 
 // ISA-L's hash-table memory for a level (its suggested default sizes).
 uint32_t level_buf_size(int level) {
@@ -134,7 +144,8 @@ std::span<const uint8_t> PngEncoder::encode(const PngImageView& image) {
   if (image.row_stride_bytes < row_bytes) throw std::invalid_argument("PngEncoder: bad stride");
   const auto height = static_cast<size_t>(image.height);
 
-  filtered_.resize(height * (row_bytes + 1));
+  const size_t filtered_size = height * (row_bytes + 1);
+  if (filtered_.size() < filtered_size) filtered_.resize(filtered_size);  // grows only
   for (size_t v = 0; v < height; ++v) {
     const uint8_t* src = image.pixels + v * image.row_stride_bytes;
     const uint8_t* prev = v > 0 ? src - image.row_stride_bytes : nullptr;
@@ -146,33 +157,32 @@ std::span<const uint8_t> PngEncoder::encode(const PngImageView& image) {
       filter_row8(src, prev, row_bytes, bpp, image.filter, dst + 1);
     }
   }
-  if (filtered_.size() > UINT32_MAX / 2) throw std::invalid_argument("PngEncoder: image too big");
+  if (filtered_size > UINT32_MAX / 2) throw std::invalid_argument("PngEncoder: image too big");
 
   // Stateless deflate needs room for all of it: at worst stored blocks (5 bytes a 64 kB block)
   // plus the zlib header, trailer and ISA-L's block header.
-  const size_t bound = filtered_.size() + filtered_.size() / 1024 + 1024;
-  file_.clear();
-  file_.reserve(kSignature.size() + 25 + 12 + bound + 12);
-  file_.insert(file_.end(), kSignature.begin(), kSignature.end());
-  size_t type_begin = 0;
-  open_chunk(file_, "IHDR", 13, type_begin);
-  put_u32(file_, static_cast<uint32_t>(image.width));
-  put_u32(file_, static_cast<uint32_t>(image.height));
+  const size_t bound = filtered_size + filtered_size / 1024 + 1024;
+  const size_t capacity = kSignature.size() + 25 + 12 + bound + 12;
+  if (file_.size() < capacity) file_.resize(capacity);  // grows only
+  ByteWriter out{file_.data()};
+  out.put(kSignature.data(), kSignature.size());
+  size_t type_begin = out.open_chunk("IHDR", 13);
+  out.put_u32(static_cast<uint32_t>(image.width));
+  out.put_u32(static_cast<uint32_t>(image.height));
   const uint8_t header[5] = {static_cast<uint8_t>(image.bit_depth),
                              static_cast<uint8_t>(image.channels == 3 ? 2 : 0),  // RGB or grey
                              0, 0, 0};  // deflate, adaptive filtering, no interlace
-  file_.insert(file_.end(), header, header + 5);
-  close_chunk(file_, type_begin);
+  out.put(header, 5);
+  out.close_chunk(type_begin);
 
-  const size_t length_at = file_.size();
-  open_chunk(file_, "IDAT", 0, type_begin);
-  const size_t data_begin = file_.size();
-  file_.resize(data_begin + bound);
+  const size_t length_at = out.end;
+  type_begin = out.open_chunk("IDAT", 0);
+  const size_t data_begin = out.end;
   isal_zstream& s = *stream_;
   isal_deflate_stateless_init(&s);
   s.next_in = filtered_.data();
-  s.avail_in = static_cast<uint32_t>(filtered_.size());
-  s.next_out = file_.data() + data_begin;
+  s.avail_in = static_cast<uint32_t>(filtered_size);
+  s.next_out = out.data + data_begin;
   s.avail_out = static_cast<uint32_t>(bound);
   s.level = static_cast<uint32_t>(level_);
   s.level_buf = level_buf_.empty() ? nullptr : level_buf_.data();
@@ -184,17 +194,17 @@ std::span<const uint8_t> PngEncoder::encode(const PngImageView& image) {
     throw std::runtime_error("PngEncoder: compression failed");
   }
   const size_t compressed = s.total_out;
-  file_.resize(data_begin + compressed);
+  out.end = data_begin + compressed;
   const auto n = static_cast<uint32_t>(compressed);
-  file_[length_at] = static_cast<uint8_t>(n >> 24);
-  file_[length_at + 1] = static_cast<uint8_t>(n >> 16);
-  file_[length_at + 2] = static_cast<uint8_t>(n >> 8);
-  file_[length_at + 3] = static_cast<uint8_t>(n);
-  close_chunk(file_, type_begin);
+  out.data[length_at] = static_cast<uint8_t>(n >> 24);
+  out.data[length_at + 1] = static_cast<uint8_t>(n >> 16);
+  out.data[length_at + 2] = static_cast<uint8_t>(n >> 8);
+  out.data[length_at + 3] = static_cast<uint8_t>(n);
+  out.close_chunk(type_begin);
 
-  open_chunk(file_, "IEND", 0, type_begin);
-  close_chunk(file_, type_begin);
-  return file_;
+  type_begin = out.open_chunk("IEND", 0);
+  out.close_chunk(type_begin);
+  return {file_.data(), out.end};
 }
 
 }  // namespace gaitbench::datasets

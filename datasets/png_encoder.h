@@ -62,8 +62,9 @@ class PngEncoder {
   int level_;
   std::unique_ptr<isal_zstream> stream_;
   std::vector<uint8_t> level_buf_;  // ISA-L's per-level hash tables
-  std::vector<uint8_t> filtered_;   // per row: filter byte + filtered big-endian samples
-  std::vector<uint8_t> file_;
+  // Both only grow (depth and labels share an encoder): refilling a shrunk vector would zero it.
+  std::vector<uint8_t> filtered_;  // per row: filter byte + filtered big-endian samples
+  std::vector<uint8_t> file_;      // the file, at its start
 };
 
 }  // namespace gaitbench::datasets

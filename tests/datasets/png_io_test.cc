@@ -6,9 +6,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "datasets/png_encoder.h"
 #include "sim/core/errors.h"
 #include "sim/core/random.h"
 #include "test_dir.h"
@@ -130,6 +132,37 @@ TEST(PngIoTest, EveryFilterAndLevelRoundTripsThroughLibpng) {
       EXPECT_TRUE(colour_back == colour);
     }
   }
+}
+
+// An encoder's buffers only grow: a small image after a big one (labels after depth) gives the
+// bytes a fresh encoder gives, and so does the big one again.
+TEST(PngIoTest, EncoderReusedAcrossSizesGivesTheBytesOfAFreshOne) {
+  sim::RandomStream rng(4, "png_test", 0);
+  sim::Image<uint16_t> big(300, 40);
+  for (size_t i = 0; i < big.size(); ++i) big.data()[i] = static_cast<uint16_t>(rng.next_u32());
+  sim::Image<uint8_t> small(21, 6);
+  for (size_t i = 0; i < small.size(); ++i) small.data()[i] = static_cast<uint8_t>(i % 3);
+  const auto view = [](const auto& image) {
+    PngImageView v;
+    v.pixels = reinterpret_cast<const uint8_t*>(image.data());
+    v.row_stride_bytes = sizeof(*image.data()) * static_cast<size_t>(image.width());
+    v.width = image.width();
+    v.height = image.height();
+    v.bit_depth = 8 * static_cast<int>(sizeof(*image.data()));
+    v.filter = PngFilter::kNone;
+    return v;
+  };
+  const auto bytes = [](std::span<const uint8_t> s) {
+    return std::vector<uint8_t>(s.begin(), s.end());
+  };
+  PngEncoder fresh_big;
+  PngEncoder fresh_small;
+  const std::vector<uint8_t> big_alone = bytes(fresh_big.encode(view(big)));
+  const std::vector<uint8_t> small_alone = bytes(fresh_small.encode(view(small)));
+  PngEncoder reused;
+  EXPECT_EQ(bytes(reused.encode(view(big))), big_alone);
+  EXPECT_EQ(bytes(reused.encode(view(small))), small_alone);
+  EXPECT_EQ(bytes(reused.encode(view(big))), big_alone);
 }
 
 TEST(PngIoTest, EightBitRoundTripIsBitExact) {
