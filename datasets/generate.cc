@@ -9,6 +9,7 @@
 #include "datasets/dataset_writer.h"
 #include "datasets/file_util.h"
 #include "datasets/frame_pipeline.h"
+#include "datasets/heap_tuning.h"
 #include "datasets/progress.h"
 #include "datasets/resume.h"
 #include "sim/core/errors.h"
@@ -247,6 +248,7 @@ int64_t write_sequence(sim::Simulator& simulator, DatasetWriter& writer, const R
 
 GenerateSummary generate_dataset(sim::Scene scene, const GenerateOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  keep_freed_heap_memory();  // llvmpipe's per-render buffers stay in the heap (heap_tuning.h)
   if (options.duration_s) {
     if (!(*options.duration_s > 0)) throw sim::InputError("--duration: must be > 0");
     scene.duration_s = *options.duration_s;
