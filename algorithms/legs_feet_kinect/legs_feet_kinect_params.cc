@@ -59,7 +59,7 @@ const std::vector<Entry>& entries() {
        &P::max_leg_tilt_deg},
       {{"max_foot_length_m", "m", "ankle-to-toe longer than this is a failed fit"},
        &P::max_foot_length_m},
-      {{"elevation_offset_deg", "deg", "added to the ankle-to-toe pitch (standing calibration)"},
+      {{"elevation_offset_deg", "deg", "added to the raw foot pitch (standing calibration)"},
        &P::elevation_offset_deg},
       {{"ankle_angle_offset_deg", "deg", "added to the raw ankle angle (standing calibration)"},
        &P::ankle_angle_offset_deg},

@@ -57,19 +57,17 @@ struct LegsFeetKinectParams {
   double max_foot_length_m = 0.35;     // m; ankle-to-toe longer than this is a failed fit (ours)
   // --- Standing calibration (the subject stands still at the rollator before walking: seed 000's
   // initialisation; standing_calibration.h measures it, README "Tracker legs_feet_kinect") ---
-  // The tracker sees the ankle-to-toe line, not the heel-to-toe axis of CONTRACTS.md, and the shank
-  // against that line, not the foot frame: each angle is the raw one plus the offset that makes a
-  // standing foot read its reference below. Defaults: calibrate_standing on the shipped scene's
-  // subject standing (scenes/rollator_kinect_feet.yaml with motion.type: static), raw medians
-  // -14.1 deg (the foot plane's pitch; -13.8 for the ankle-to-toe line) and -7.7 deg; subjects of
-  // 1.55 and 1.95 m calibrate within 0.8 deg of these.
-  double elevation_offset_deg =
-      10.1;  // deg; added to the raw foot pitch (see elevation_from_plane)
-  double ankle_angle_offset_deg = 7.7;   // deg; added to 90 deg - angle(shank, ankle-to-toe)
-  double standing_elevation_deg = -4.0;  // deg; what the heel-to-toe axis of a flat standing foot
-                                         // reads: the body model's heel landmark sits 33 mm and its
-                                         // toe tip 15 mm over the sole of a 0.26 m foot (the
-                                         // truth's axis; CONTRACTS.md's ideal is 0)
+  // The tracker sees the foot-top plane and the ankle-to-toe line, not the sole's axis of
+  // CONTRACTS.md, and the shank against that line, not the foot frame: each angle is the raw one
+  // plus the offset that makes a standing foot read its reference below. Defaults:
+  // calibrate_standing on the shipped scene's subject standing (scenes/rollator_kinect_feet.yaml
+  // with motion.type: static), raw medians -14.1 deg (the foot plane's pitch; -13.8 for the
+  // ankle-to-toe line) and -7.7 deg; subjects of 1.55 and 1.95 m calibrate within 0.8 deg of these.
+  double elevation_offset_deg = 14.1;   // deg; added to the raw foot pitch (elevation_from_plane):
+                                        // the foot-top plane pitches 14 deg down on a flat foot
+  double ankle_angle_offset_deg = 7.7;  // deg; added to 90 deg - angle(shank, ankle-to-toe)
+  double standing_elevation_deg = 0.0;  // deg; what the long axis of a flat standing foot reads
+                                        // (CONTRACTS.md: 0 with the foot flat)
   // The raw foot pitch: true, the slope of the frame's foot plane along the foot's heading (the
   // frame's ankle-to-barycentre direction, or the filtered ankle-to-toe heading when the leg fit
   // failed and only the plane is there); false, or no plane this frame, the pitch of the filtered

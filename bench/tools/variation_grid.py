@@ -90,7 +90,7 @@ def main():
     ap.add_argument("--out", default="out/grid")
     ap.add_argument("--only", default="base,height,speed,pattern")
     ap.add_argument("--calibrate", action="store_true")
-    ap.add_argument("--standing-elevation", type=float, default=-4.0)  # standing_elevation_deg
+    ap.add_argument("--standing-elevation", type=float, default=0.0)  # standing_elevation_deg
     ap.add_argument("--standing-ankle", type=float, default=0.0)  # standing_ankle_angle_deg
     a = ap.parse_args()
     print(f"{'variation':<18} {'el<5':>6} {'el_mae':>6} {'be_mae':>6} {'an_mae':>6} {'an_bias':>7} "

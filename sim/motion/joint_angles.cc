@@ -69,8 +69,16 @@ void compute_joint_angles(const BodyPose& pose, const Pose& X_WR, JointAngles& o
     out[10 + i] = -sgn * hip.z();
     out[12 + i] = yxz(R(thigh).transpose() * R(shank)).x();
     out[14 + i] = -yxz(R(shank).transpose() * R(foot)).x();
-    const Eigen::Vector3d axis = R_RW * (pose.joint(left ? Joint::kToeL : Joint::kToeR) -
-                                         pose.joint(left ? Joint::kHeelL : Joint::kHeelR));
+    // The foot's long axis: heel to toe, parallel to the sole. The heel and toe landmarks sit at
+    // different heights over the sole (a heel-ball and a toe-ball radius), so their own line
+    // points about 4 deg down on a flat foot; the sole is the foot frame's x-y plane
+    // (skeleton.h), so the axis is their difference with its foot-frame z taken out.
+    const Eigen::Matrix3d R_WF = R(foot);
+    Eigen::Vector3d heel_to_toe_F =
+        R_WF.transpose() * (pose.joint(left ? Joint::kToeL : Joint::kToeR) -
+                            pose.joint(left ? Joint::kHeelL : Joint::kHeelR));
+    heel_to_toe_F.z() = 0.0;
+    const Eigen::Vector3d axis = R_RW * (R_WF * heel_to_toe_F);
     const double bearing = std::atan2(axis.y(), axis.x());
     out[16 + i] = sgn * bearing;
     out[18 + i] = std::atan2(axis.z(), std::hypot(axis.x(), axis.y()));

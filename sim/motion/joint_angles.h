@@ -9,7 +9,8 @@
 //     Grood and Suntay / ISB): flexion + knee forward, adduction + toward the midline, rotation +
 //     internal. knee_flexion: shank in thigh, + flexed. ankle_dorsiflexion: foot in shank, + toe
 //     up.
-//   foot_elevation: pitch of the heel-to-toe axis above the floor, + toe up; foot_bearing: its
+//   foot_elevation: pitch of the foot's long axis (heel to toe, parallel to the sole: the foot
+//     frame's x-y plane) above the floor, + toe up, 0 with the foot flat; foot_bearing: its
 //     heading against the rollator's x axis, + toward the left; foot_progression: the same heading,
 //     + toe out.
 //   shoulder_*: upper arm in the torso, Y-X-Z: flexion + forward, abduction + away from the body.

@@ -112,7 +112,6 @@ SceneScore run_scene(const std::vector<std::string>& sets, int frames, int corru
   const int toe[2] = {static_cast<int>(sim::Joint::kToeL), static_cast<int>(sim::Joint::kToeR)};
   const int ankle[2] = {static_cast<int>(sim::Joint::kAnkleL),
                         static_cast<int>(sim::Joint::kAnkleR)};
-  const int heel[2] = {static_cast<int>(sim::Joint::kHeelL), static_cast<int>(sim::Joint::kHeelR)};
   const char* elev[2] = {"foot_elevation_l", "foot_elevation_r"};
   const char* bear[2] = {"foot_bearing_l", "foot_bearing_r"};
   const char* dorsi[2] = {"ankle_dorsiflexion_l", "ankle_dorsiflexion_r"};
@@ -158,15 +157,13 @@ SceneScore run_scene(const std::vector<std::string>& sets, int frames, int corru
         const auto& sd = d.side[static_cast<size_t>(s)];
         const Eigen::Vector3d ta = frame.p_RJ[static_cast<size_t>(ankle[s])];
         const Eigen::Vector3d tt = frame.p_RJ[static_cast<size_t>(toe[s])];
-        const Eigen::Vector3d th = frame.p_RJ[static_cast<size_t>(heel[s])];
-        const Eigen::Vector3d ax = tt - th;
         std::printf("f%d s%d omega %d leg %d foot %d | a %.3f axis %.2f %.2f %.2f n %.2f %.2f %.2f",
                     f, s, d.omega_cells, sd.leg_cells, sd.foot_cells, sd.cylinder.a,
                     sd.cylinder.axis().x(), sd.cylinder.axis().y(), sd.cylinder.axis().z(),
                     sd.plane.normal().x(), sd.plane.normal().y(), sd.plane.normal().z());
         std::printf(" | GT ankle %.3f %.3f %.3f toe %.3f %.3f %.3f el %.1f", ta.x(), ta.y(), ta.z(),
                     tt.x(), tt.y(), tt.z(),
-                    std::atan2(ax.z(), std::hypot(ax.x(), ax.y())) * 180 / M_PI);
+                    truth_angles[static_cast<size_t>(sim::angle_index(elev[s]))] * 180 / M_PI);
         if (sd.measured) {
           const Eigen::Vector3d fd = sd.measured->foot_dir;
           const Eigen::Vector3d at = sd.measured->toe - sd.measured->ankle;
@@ -185,6 +182,38 @@ SceneScore run_scene(const std::vector<std::string>& sets, int frames, int corru
     for (int s = 0; s < 2; ++s) {
       const bool vis = frame.visible[static_cast<size_t>(toe[s])] &&
                        frame.visible[static_cast<size_t>(ankle[s])];
+      if (std::getenv("LFK_ELEVATION") != nullptr) {  // one line per reported foot, as the harness
+        bool has = false;                             // scores (visible or not)
+        const double el = angle_of(e, elev[s], has);
+        const auto& te = e.joints[static_cast<size_t>(toe[s])];
+        const auto& ae = e.joints[static_cast<size_t>(ankle[s])];
+        if (has && te && ae) {
+          const auto& sd = tracker.diagnostics().side[static_cast<size_t>(s)];
+          const double el_true = truth_angles[static_cast<size_t>(sim::angle_index(elev[s]))];
+          const Eigen::Vector3d axis = te->p_RJ - ae->p_RJ;
+          const double line = std::atan2(axis.z(), std::hypot(axis.x(), axis.y()));
+          const auto plane =
+              sd.foot ? plane_pitch_along(sd.plane, sd.measured ? sd.measured->foot_dir : axis)
+                      : std::nullopt;
+          const Eigen::Vector3d tt = frame.p_RJ[static_cast<size_t>(toe[s])];
+          const Eigen::Vector3d ta = frame.p_RJ[static_cast<size_t>(ankle[s])];
+          double mline = std::nan("");
+          if (sd.measured) {
+            const Eigen::Vector3d m = sd.measured->toe - sd.measured->ankle;
+            mline = std::atan2(m.z(), std::hypot(m.x(), m.y())) * 180 / M_PI;
+          }
+          std::printf(
+              "EL %d %d %.3f est %.2f true %.2f line %.2f plane %.2f | leg %d foot %d meas %d acc "
+              "%d cells %d %d | vis %d %d gt toe_z %.3f ankle_z %.3f | toe_err_mm %.1f mline "
+              "%.2f\n",
+              f, s, frame.stamp.seconds(), el * 180 / M_PI, el_true * 180 / M_PI, line * 180 / M_PI,
+              plane ? *plane * 180 / M_PI : std::nan(""), sd.leg, sd.foot, sd.measured.has_value(),
+              sd.update.accepted_count(), sd.leg_cells, sd.foot_cells,
+              static_cast<int>(frame.visible[static_cast<size_t>(toe[s])]),
+              static_cast<int>(frame.visible[static_cast<size_t>(ankle[s])]), tt.z(), ta.z(),
+              1000 * (te->p_RJ - tt).norm(), mline);
+        }
+      }
       if (!vis) continue;
       ++score.visible[s];
       const auto& te = e.joints[static_cast<size_t>(toe[s])];
@@ -199,10 +228,9 @@ SceneScore run_scene(const std::vector<std::string>& sets, int frames, int corru
       score.toe_mm.push_back(1000 * (te->p_RJ - frame.p_RJ[static_cast<size_t>(toe[s])]).norm());
       score.ankle_mm.push_back(1000 *
                                (ae->p_RJ - frame.p_RJ[static_cast<size_t>(ankle[s])]).norm());
-      const Eigen::Vector3d axis =
-          frame.p_RJ[static_cast<size_t>(toe[s])] - frame.p_RJ[static_cast<size_t>(heel[s])];
-      const double el_true = std::atan2(axis.z(), std::hypot(axis.x(), axis.y()));
-      const double be_true = std::atan2(axis.y(), axis.x());
+      // The truth's foot angles (CONTRACTS.md: the long axis parallel to the sole, 0 when flat).
+      const double el_true = truth_angles[static_cast<size_t>(sim::angle_index(elev[s]))];
+      const double be_true = truth_angles[static_cast<size_t>(sim::angle_index(bear[s]))];
       bool found = false;
       const double el = angle_of(e, elev[s], found);
       if (found) score.elevation_deg.push_back(std::abs(el - el_true) * 180 / M_PI);

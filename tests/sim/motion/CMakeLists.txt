@@ -1,2 +1,2 @@
 gaitbench_add_test(sim_motion_test SOURCES gait_path_test.cc periodic_curve_test.cc walking_gait_test.cc LIBS gaitbench_sim)
-target_sources(sim_motion_test PRIVATE running_gait_test.cc seated_reach_test.cc)
+target_sources(sim_motion_test PRIVATE running_gait_test.cc seated_reach_test.cc joint_angles_test.cc)
