@@ -37,6 +37,8 @@ const std::vector<Entry>& entries() {
       {{"min_member_cells", "cells", "smaller connected sets are noise"}, &P::min_member_cells},
       {{"foot_seed_max_height_m", "m", "foot part of a member: below this height"},
        &P::foot_seed_max_height_m},
+      {{"foot_seed_band_m", "m", "no foot part below that: within this of the member's bottom"},
+       &P::foot_seed_band_m},
       {{"leg_seed_min_height_m", "m", "leg part of a member: above this height"},
        &P::leg_seed_min_height_m},
       {{"leg_seed_max_height_m", "m", "leg part of a member: below this height"},
@@ -69,6 +71,10 @@ const std::vector<Entry>& entries() {
       {{"plane_pitch_gate_deg", "deg",
         "foot plane pitch used only this close to the ankle-to-toe pitch"},
        &P::plane_pitch_gate_deg},
+      {{"plane_gate_measured", "", "plane pitch also gated against the frame's own line"},
+       &P::plane_gate_measured},
+      {{"plane_gate_previous", "", "unmeasured: plane pitch also gated against the last pitch"},
+       &P::plane_gate_previous},
       {{"standing_elevation_deg", "deg", "foot elevation of a flat standing foot (calibration)"},
        &P::standing_elevation_deg},
       {{"standing_ankle_angle_deg", "deg", "ankle angle of a standing subject (calibration)"},
@@ -113,6 +119,8 @@ void LegsFeetKinectParams::validate() const {
   require(min_member_cells >= 1, "min_member_cells", "must be >= 1");
   require(foot_seed_max_height_m > floor_margin_m, "foot_seed_max_height_m",
           "must be > floor_margin_m");
+  require(foot_seed_band_m >= 0 && foot_seed_band_m < leg_seed_min_height_m, "foot_seed_band_m",
+          "must be in [0, leg_seed_min_height_m)");
   require(leg_seed_min_height_m >= foot_seed_max_height_m, "leg_seed_min_height_m",
           "must be >= foot_seed_max_height_m");
   require(leg_seed_max_height_m > leg_seed_min_height_m, "leg_seed_max_height_m",

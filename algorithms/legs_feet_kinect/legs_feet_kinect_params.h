@@ -32,8 +32,12 @@ struct LegsFeetKinectParams {
                                          // under the ankle of a flat foot (the forefoot: a seed
                                          // up to 0.10 m took in the heel and the ankle's front
                                          // when the heel rises, and tilted the plane; ours)
-  double leg_seed_min_height_m = 0.16;   // m; the leg part: its cells between these heights
-  double leg_seed_max_height_m = 0.45;   // m  (Fig. 4b: two distinct image areas)
+  double foot_seed_band_m = 0.0;         // m; a member with fewer than min_foot_cells below
+                                  // foot_seed_max_height_m (a foot lifted toe down, steppage's
+                                  // swing: all of it above 7 cm) takes as its foot part its cells
+                                  // within this of its lowest point, below the leg part; 0 = none
+  double leg_seed_min_height_m = 0.16;  // m; the leg part: its cells between these heights
+  double leg_seed_max_height_m = 0.45;  // m  (Fig. 4b: two distinct image areas)
 
   // --- III-B.1: region growing ---
   double neighbourhood_px = 8.0;    // px; s of eq. 1 (paper: 8-10 px in the depth map)
@@ -80,6 +84,11 @@ struct LegsFeetKinectParams {
                                        // in the shank (pitch up to +75 deg on a foot 70 deg down);
                                        // 30-45 deg gained steppage 1.5-2 points but raised the RMSE
                                        // (bench/baselines) by the outliers they let in (ours)
+  bool plane_gate_measured = false;    // the plane's pitch is also taken within the gate of this
+                                       // frame's own ankle-to-toe line (the side measured, whether
+                                       // or not the filter took it)
+  bool plane_gate_previous = false;    // ... or, the side unmeasured, of the pitch it reported the
+                                       // frame before
   double standing_ankle_angle_deg = 0.0;  // deg; a standing ankle is neutral (anatomical zero)
   int min_foot_cells = 20;                // cells; fewer foot points give no foot plane (ours)
   int min_leg_cells = 30;                 // cells; fewer leg points give no cylinder (ours)

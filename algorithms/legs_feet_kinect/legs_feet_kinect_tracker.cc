@@ -30,6 +30,23 @@ const char* const kAnkleAngle[2] = {"ankle_dorsiflexion_l", "ankle_dorsiflexion_
 const char* const kLegPoint[2] = {"leg_point_l", "leg_point_r"};
 const char* const kLegRadius[2] = {"leg_radius_l", "leg_radius_r"};
 
+// Extent (m) of the points along the horizontal heading of `dir` carried onto the plane.
+double extent_along(const Plane& plane, const Eigen::Vector3d& dir,
+                    const std::vector<Eigen::Vector3f>& points) {
+  const Eigen::Vector3d n = plane.normal();
+  Eigen::Vector3d h(dir.x(), dir.y(), 0.0);
+  h -= n * n.dot(h);
+  if (h.norm() < 1e-9 || points.empty()) return 0.0;
+  h.normalize();
+  double lo = 1e300, hi = -1e300;
+  for (const auto& x : points) {
+    const double s = h.dot(x.cast<double>());
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  return hi - lo;
+}
+
 }  // namespace
 
 LegsFeetKinectTracker::LegsFeetKinectTracker(LegsFeetKinectParams params)
@@ -46,6 +63,7 @@ void LegsFeetKinectTracker::reset() {
   for (auto& f : filters_) f.reset();
   for (auto& d : event_detectors_) d.reset();
   frames_unmeasured_ = {0, 0};
+  last_pitch_ = {};
   rejections_ = {};
   last_ns_.reset();
   diag_ = {};
@@ -110,6 +128,8 @@ void LegsFeetKinectTracker::filter_side(int s, double dt, Estimate& out) {
     f.apply_constraints();
   }
   frames_unmeasured_[si] = measured ? 0 : frames_unmeasured_[si] + 1;
+  const std::optional<double> last_pitch = last_pitch_[si];
+  last_pitch_[si].reset();
   if (!f.initialised() || frames_unmeasured_[si] > params_.max_coast_frames) {
     if (frames_unmeasured_[si] > params_.max_coast_frames) f.reset();
     return;
@@ -125,9 +145,20 @@ void LegsFeetKinectTracker::filter_side(int s, double dt, Estimate& out) {
   if (params_.elevation_from_plane && d.foot) {
     const Eigen::Vector3d heading = d.measured ? d.measured->foot_dir : axis;
     const auto p = plane_pitch_along(d.plane, heading);
+    d.foot_extent_m = extent_along(d.plane, heading, foot_points_[si]);
     // A plane far from the filtered foot axis took in the shank (the leg fit fails with it).
-    if (p && std::abs(*p - pitch) <= params_.plane_pitch_gate_deg * M_PI / 180.0) pitch = *p;
+    const double gate = params_.plane_pitch_gate_deg * M_PI / 180.0;
+    bool near = p && std::abs(*p - pitch) <= gate;
+    if (p && !near && params_.plane_gate_measured && d.measured) {
+      const Eigen::Vector3d m = d.measured->toe - d.measured->ankle;
+      near = std::abs(*p - std::atan2(m.z(), std::hypot(m.x(), m.y()))) <= gate;
+    }
+    if (p && !near && params_.plane_gate_previous && !d.measured && last_pitch) {
+      near = std::abs(*p - *last_pitch) <= gate;
+    }
+    if (near) pitch = *p;
   }
+  last_pitch_[si] = pitch;
   out.angles_rad.emplace_back(kElevation[s], pitch + params_.elevation_offset_deg * M_PI / 180.0);
   out.angles_rad.emplace_back(kBearing[s], std::atan2(axis.y(), axis.x()));
   const Eigen::Vector3d w = (leg - ankle).normalized();

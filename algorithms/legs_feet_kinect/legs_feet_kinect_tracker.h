@@ -34,6 +34,7 @@ struct SideDiagnostics {
   Cylinder cylinder;
   Plane plane;
   std::optional<Bones> measured;  // before the filter
+  double foot_extent_m = 0.0;     // the foot points' extent along the heading on their plane
   KalmanUpdate update;
   bool reported = false;
 };
@@ -71,7 +72,8 @@ class LegsFeetKinectTracker final : public Tracker {
   std::array<SideFilter, 2> filters_;
   std::array<GaitEventDetector, 2> event_detectors_;  // heel strike, toe off per side
   std::array<int, 2> frames_unmeasured_{};
-  std::array<std::array<int, 3>, 2> rejections_{};  // consecutive rejections per point
+  std::array<std::optional<double>, 2> last_pitch_;  // raw pitch reported the frame before, rad
+  std::array<std::array<int, 3>, 2> rejections_{};   // consecutive rejections per point
   std::optional<int64_t> last_ns_;
   FrameDiagnostics diag_;
 };

@@ -1,6 +1,7 @@
 #include "algorithms/legs_feet_kinect/segmentation.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace gaitbench::algorithms::legs_feet_kinect {
 
@@ -85,14 +86,26 @@ void Segmenter::segment(const PointGrid& grid, std::array<MemberSeeds, 2>& seeds
     MemberSeeds& s = seeds[static_cast<size_t>(side_of[b])];
     s.found = true;
     s.mean_y = comp_y_[static_cast<size_t>(best[b])];
-    for (int k = comp_begin_[static_cast<size_t>(best[b])];
-         k < comp_begin_[static_cast<size_t>(best[b]) + 1]; ++k) {
+    const int k0 = comp_begin_[static_cast<size_t>(best[b])];
+    const int k1 = comp_begin_[static_cast<size_t>(best[b]) + 1];
+    float bottom = std::numeric_limits<float>::max();
+    for (int k = k0; k < k1; ++k) {
       const int c = cells_[static_cast<size_t>(k)];
       const float z = grid.p_R[static_cast<size_t>(c)].z();
+      bottom = std::min(bottom, z);
       if (z < foot_top) {
         s.foot.push_back(c);
       } else if (z >= leg_low && z < leg_top) {
         s.leg.push_back(c);
+      }
+    }
+    // A foot lifted clear of the foot band (toe down in swing): its lowest cells are the foot.
+    if (params_.foot_seed_band_m > 0 && static_cast<int>(s.foot.size()) < params_.min_foot_cells) {
+      const float top = std::min(bottom + static_cast<float>(params_.foot_seed_band_m), leg_low);
+      s.foot.clear();
+      for (int k = k0; k < k1; ++k) {
+        const int c = cells_[static_cast<size_t>(k)];
+        if (grid.p_R[static_cast<size_t>(c)].z() < top) s.foot.push_back(c);
       }
     }
   }

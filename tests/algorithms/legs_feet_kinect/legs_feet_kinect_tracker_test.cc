@@ -205,13 +205,13 @@ SceneScore run_scene(const std::vector<std::string>& sets, int frames, int corru
           std::printf(
               "EL %d %d %.3f est %.2f true %.2f line %.2f plane %.2f | leg %d foot %d meas %d acc "
               "%d cells %d %d | vis %d %d gt toe_z %.3f ankle_z %.3f | toe_err_mm %.1f mline "
-              "%.2f\n",
+              "%.2f extent %.3f\n",
               f, s, frame.stamp.seconds(), el * 180 / M_PI, el_true * 180 / M_PI, line * 180 / M_PI,
               plane ? *plane * 180 / M_PI : std::nan(""), sd.leg, sd.foot, sd.measured.has_value(),
               sd.update.accepted_count(), sd.leg_cells, sd.foot_cells,
               static_cast<int>(frame.visible[static_cast<size_t>(toe[s])]),
               static_cast<int>(frame.visible[static_cast<size_t>(ankle[s])]), tt.z(), ta.z(),
-              1000 * (te->p_RJ - tt).norm(), mline);
+              1000 * (te->p_RJ - tt).norm(), mline, sd.foot_extent_m);
         }
       }
       if (!vis) continue;
