@@ -7,6 +7,14 @@
 namespace gaitbench::algorithms::legs_feet_kinect {
 namespace {
 
+// The unit horizontal heading of `dir` carried onto the plane (zero when undefined).
+Eigen::Vector3d on_plane_heading(const Plane& plane, const Eigen::Vector3d& dir) {
+  const Eigen::Vector3d n = plane.normal();
+  Eigen::Vector3d h(dir.x(), dir.y(), 0.0);
+  h -= n * n.dot(h);
+  return h.norm() < 1e-9 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(h.normalized());
+}
+
 double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
@@ -101,6 +109,33 @@ std::optional<double> plane_pitch_along(const Plane& plane, const Eigen::Vector3
   if (n.z() < 1e-3 || h.norm() < 1e-9) return std::nullopt;
   // On the plane, a step h/|h| horizontally rises by -(n_x h_x + n_y h_y) / (n_z |h|).
   return std::atan(-n.head<2>().dot(h) / (n.z() * h.norm()));
+}
+
+double extent_along(const Plane& plane, const Eigen::Vector3d& dir,
+                    std::span<const Eigen::Vector3f> points) {
+  const Eigen::Vector3d h = on_plane_heading(plane, dir);
+  if (h.isZero() || points.empty()) return 0.0;
+  double lo = 1e300, hi = -1e300;
+  for (const auto& x : points) {
+    const double s = h.dot(x.cast<double>());
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  return hi - lo;
+}
+
+std::optional<Plane> front_plane(const Plane& plane, const Eigen::Vector3d& dir,
+                                 std::span<const Eigen::Vector3f> points, double length) {
+  const Eigen::Vector3d h = on_plane_heading(plane, dir);
+  if (h.isZero() || points.empty()) return std::nullopt;
+  double hi = -1e300;
+  for (const auto& x : points) hi = std::max(hi, h.dot(x.cast<double>()));
+  PlaneAccumulator acc;
+  for (const auto& x : points) {
+    if (h.dot(x.cast<double>()) >= hi - length) acc.add(x);
+  }
+  if (acc.count() < 3) return std::nullopt;
+  return acc.fit();
 }
 
 }  // namespace gaitbench::algorithms::legs_feet_kinect

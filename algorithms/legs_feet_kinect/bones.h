@@ -29,6 +29,15 @@ struct Bones {
 // dir.
 std::optional<double> plane_pitch_along(const Plane& plane, const Eigen::Vector3d& dir);
 
+// Extent (m) of the points along the horizontal heading of `dir` carried onto the plane: how much
+// of the foot's length the plane covers. 0 when the heading is undefined.
+double extent_along(const Plane& plane, const Eigen::Vector3d& dir,
+                    std::span<const Eigen::Vector3f> points);
+// The plane of the points within `length` (m) of the front along that heading: the forefoot
+// (standing calibration of forefoot_elevation_offset_deg). nullopt with fewer than 3 points.
+std::optional<Plane> front_plane(const Plane& plane, const Eigen::Vector3d& dir,
+                                 std::span<const Eigen::Vector3f> points, double length);
+
 class BoneBuilder {
  public:
   // nullopt when the axis is (nearly) parallel to the plane or the foot has too few points.

@@ -75,6 +75,13 @@ const std::vector<Entry>& entries() {
        &P::plane_gate_measured},
       {{"plane_gate_previous", "", "unmeasured: plane pitch also gated against the last pitch"},
        &P::plane_gate_previous},
+      {{"forefoot_extent_m", "m", "a foot plane shorter than this along the foot is a forefoot's"},
+       &P::forefoot_extent_m},
+      {{"forefoot_length_m", "m", "standing calibration: the forefoot is the front this long"},
+       &P::forefoot_length_m},
+      {{"forefoot_elevation_offset_deg", "deg",
+        "added to a forefoot plane's pitch (standing calibration)"},
+       &P::forefoot_elevation_offset_deg},
       {{"standing_elevation_deg", "deg", "foot elevation of a flat standing foot (calibration)"},
        &P::standing_elevation_deg},
       {{"standing_ankle_angle_deg", "deg", "ankle angle of a standing subject (calibration)"},
@@ -143,6 +150,10 @@ void LegsFeetKinectParams::validate() const {
   require(std::abs(ankle_angle_offset_deg) < 45, "ankle_angle_offset_deg", "must be in (-45, 45)");
   require(plane_pitch_gate_deg > 0 && plane_pitch_gate_deg <= 180, "plane_pitch_gate_deg",
           "must be in (0, 180]");
+  require(forefoot_extent_m >= 0, "forefoot_extent_m", "must be >= 0");
+  require(forefoot_length_m > 0, "forefoot_length_m", "must be > 0");
+  require(std::abs(forefoot_elevation_offset_deg) < 45, "forefoot_elevation_offset_deg",
+          "must be in (-45, 45)");
   require(std::abs(standing_elevation_deg) < 45, "standing_elevation_deg", "must be in (-45, 45)");
   require(std::abs(standing_ankle_angle_deg) < 45, "standing_ankle_angle_deg",
           "must be in (-45, 45)");

@@ -32,10 +32,10 @@ struct LegsFeetKinectParams {
                                          // under the ankle of a flat foot (the forefoot: a seed
                                          // up to 0.10 m took in the heel and the ankle's front
                                          // when the heel rises, and tilted the plane; ours)
-  double foot_seed_band_m = 0.0;         // m; a member with fewer than min_foot_cells below
-                                  // foot_seed_max_height_m (a foot lifted toe down, steppage's
-                                  // swing: all of it above 7 cm) takes as its foot part its cells
-                                  // within this of its lowest point, below the leg part; 0 = none
+  double foot_seed_band_m = 0.05;        // m; a member with fewer than min_foot_cells below
+                                   // foot_seed_max_height_m (a foot lifted toe down, steppage's
+                                   // swing: all of it above 7 cm) takes as its foot part its cells
+                                   // within this of its lowest point, below the leg part; 0 = none
   double leg_seed_min_height_m = 0.16;  // m; the leg part: its cells between these heights
   double leg_seed_max_height_m = 0.45;  // m  (Fig. 4b: two distinct image areas)
 
@@ -67,9 +67,23 @@ struct LegsFeetKinectParams {
   // calibrate_standing on the shipped scene's subject standing (scenes/rollator_kinect_feet.yaml
   // with motion.type: static), raw medians -14.1 deg (the foot plane's pitch; -13.8 for the
   // ankle-to-toe line) and -7.7 deg; subjects of 1.55 and 1.95 m calibrate within 0.8 deg of these.
-  double elevation_offset_deg = 14.1;   // deg; added to the raw foot pitch (elevation_from_plane):
-                                        // the foot-top plane pitches 14 deg down on a flat foot
-  double ankle_angle_offset_deg = 7.7;  // deg; added to 90 deg - angle(shank, ankle-to-toe)
+  double elevation_offset_deg = 14.1;  // deg; added to the raw foot pitch (elevation_from_plane):
+                                       // the foot-top plane pitches 14 deg down on a flat foot
+  // The forefoot: at push-off the foot band holds only the toes, and a foot hanging toe down in
+  // steppage's swing gives only its lowest cells (foot_seed_band_m); the plane grown from them
+  // covers the front of the foot, whose top is flatter against the sole than the whole foot's
+  // (sim/body/body_mesh.cc's dorsum falls steeply over the instep, gently over the toes). On issue
+  // 7's variations planes shorter than 0.10 m along the foot read 8-17 deg too high with the
+  // whole-foot offset, longer ones within 3.4 (README "Tracker legs_feet_kinect").
+  double forefoot_extent_m = 0.10;  // m; a plane covering less of the foot's length than this is a
+                                    // forefoot plane (ours, from the figures above)
+  double forefoot_length_m = 0.06;  // m; the forefoot of the standing calibration: the foot points
+                                    // within this of the front (the forefoot planes above span
+                                    // 7.5 cm on average; ours)
+  double forefoot_elevation_offset_deg = 9.8;  // deg; added to a forefoot plane's pitch: the
+                                               // standing calibration of the front
+                                               // forefoot_length_m
+  double ankle_angle_offset_deg = 7.7;         // deg; added to 90 deg - angle(shank, ankle-to-toe)
   double standing_elevation_deg = 0.0;  // deg; what the long axis of a flat standing foot reads
                                         // (CONTRACTS.md: 0 with the foot flat)
   // The raw foot pitch: true, the slope of the frame's foot plane along the foot's heading (the
@@ -84,11 +98,15 @@ struct LegsFeetKinectParams {
                                        // in the shank (pitch up to +75 deg on a foot 70 deg down);
                                        // 30-45 deg gained steppage 1.5-2 points but raised the RMSE
                                        // (bench/baselines) by the outliers they let in (ours)
-  bool plane_gate_measured = false;    // the plane's pitch is also taken within the gate of this
-                                       // frame's own ankle-to-toe line (the side measured, whether
-                                       // or not the filter took it)
-  bool plane_gate_previous = false;    // ... or, the side unmeasured, of the pitch it reported the
-                                       // frame before
+  // The filtered line is a prediction when the Mahalanobis gate rejects a fast swing (steppage's
+  // foot turns 15 deg a frame before heel strike) or the leg fit fails: a good plane 25-45 deg
+  // from it was rejected while the toe was 15-35 cm off (ours; README "Tracker legs_feet_kinect").
+  bool plane_gate_measured = true;  // the plane's pitch is also taken within the gate of this
+                                    // frame's own ankle-to-toe line (the side measured, whether or
+                                    // not the filter took it)
+  bool plane_gate_previous = true;  // ... or, the side unmeasured and the plane as long as a whole
+                                    // foot's (forefoot_extent_m; a forefoot plane there was 18 deg
+                                    // off), of the pitch the side reported the frame before
   double standing_ankle_angle_deg = 0.0;  // deg; a standing ankle is neutral (anatomical zero)
   int min_foot_cells = 20;                // cells; fewer foot points give no foot plane (ours)
   int min_leg_cells = 30;                 // cells; fewer leg points give no cylinder (ours)

@@ -30,23 +30,6 @@ const char* const kAnkleAngle[2] = {"ankle_dorsiflexion_l", "ankle_dorsiflexion_
 const char* const kLegPoint[2] = {"leg_point_l", "leg_point_r"};
 const char* const kLegRadius[2] = {"leg_radius_l", "leg_radius_r"};
 
-// Extent (m) of the points along the horizontal heading of `dir` carried onto the plane.
-double extent_along(const Plane& plane, const Eigen::Vector3d& dir,
-                    const std::vector<Eigen::Vector3f>& points) {
-  const Eigen::Vector3d n = plane.normal();
-  Eigen::Vector3d h(dir.x(), dir.y(), 0.0);
-  h -= n * n.dot(h);
-  if (h.norm() < 1e-9 || points.empty()) return 0.0;
-  h.normalize();
-  double lo = 1e300, hi = -1e300;
-  for (const auto& x : points) {
-    const double s = h.dot(x.cast<double>());
-    lo = std::min(lo, s);
-    hi = std::max(hi, s);
-  }
-  return hi - lo;
-}
-
 }  // namespace
 
 LegsFeetKinectTracker::LegsFeetKinectTracker(LegsFeetKinectParams params)
@@ -142,6 +125,7 @@ void LegsFeetKinectTracker::filter_side(int s, double dt, Estimate& out) {
   // The foot axis: ankle to toe of the filtered bones.
   const Eigen::Vector3d axis = toe - ankle;
   double pitch = std::atan2(axis.z(), std::hypot(axis.x(), axis.y()));
+  double offset_deg = params_.elevation_offset_deg;
   if (params_.elevation_from_plane && d.foot) {
     const Eigen::Vector3d heading = d.measured ? d.measured->foot_dir : axis;
     const auto p = plane_pitch_along(d.plane, heading);
@@ -153,13 +137,20 @@ void LegsFeetKinectTracker::filter_side(int s, double dt, Estimate& out) {
       const Eigen::Vector3d m = d.measured->toe - d.measured->ankle;
       near = std::abs(*p - std::atan2(m.z(), std::hypot(m.x(), m.y()))) <= gate;
     }
-    if (p && !near && params_.plane_gate_previous && !d.measured && last_pitch) {
+    if (p && !near && params_.plane_gate_previous && !d.measured && last_pitch &&
+        d.foot_extent_m >= params_.forefoot_extent_m) {
       near = std::abs(*p - *last_pitch) <= gate;
     }
-    if (near) pitch = *p;
+    if (near) {
+      pitch = *p;
+      // A plane over the forefoot only (push-off, a foot hanging toe down) is flatter against
+      // the sole than the whole foot's top: its own standing offset.
+      if (d.foot_extent_m < params_.forefoot_extent_m)
+        offset_deg = params_.forefoot_elevation_offset_deg;
+    }
   }
   last_pitch_[si] = pitch;
-  out.angles_rad.emplace_back(kElevation[s], pitch + params_.elevation_offset_deg * M_PI / 180.0);
+  out.angles_rad.emplace_back(kElevation[s], pitch + offset_deg * M_PI / 180.0);
   out.angles_rad.emplace_back(kBearing[s], std::atan2(axis.y(), axis.x()));
   const Eigen::Vector3d w = (leg - ankle).normalized();
   const double c = std::clamp(w.dot(axis.normalized()), -1.0, 1.0);

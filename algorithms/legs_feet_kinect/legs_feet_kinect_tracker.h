@@ -56,6 +56,10 @@ class LegsFeetKinectTracker final : public Tracker {
   const FrameDiagnostics& diagnostics() const { return diag_; }
   // X3 of the side's filter in the rollator frame, when reported in the last frame.
   std::optional<Eigen::Vector3d> leg_point(int side) const;
+  // The side's foot points of the last frame (the foot plane's set).
+  const std::vector<Eigen::Vector3f>& foot_points(int side) const {
+    return foot_points_[static_cast<size_t>(side)];
+  }
 
  private:
   void measure_side(int side);

@@ -10,6 +10,7 @@ namespace {
 LegsFeetKinectParams raw(LegsFeetKinectParams p) {
   p.elevation_offset_deg = 0.0;
   p.ankle_angle_offset_deg = 0.0;
+  p.forefoot_elevation_offset_deg = 0.0;
   p.rollator_mask_frames = 0;
   return p;
 }
@@ -25,6 +26,7 @@ double median(std::vector<double> v) {
 StandingCalibrator::StandingCalibrator(const LegsFeetKinectParams& params)
     : standing_elevation_deg_(params.standing_elevation_deg),
       standing_ankle_angle_deg_(params.standing_ankle_angle_deg),
+      forefoot_length_m_(params.forefoot_length_m),
       tracker_(raw(params)) {}
 
 void StandingCalibrator::add(const FrameSet& frames) {
@@ -34,14 +36,27 @@ void StandingCalibrator::add(const FrameSet& frames) {
     if (n.starts_with("foot_elevation_")) elevation_deg_.push_back(rad * 180.0 / M_PI);
     if (n.starts_with("ankle_dorsiflexion_")) ankle_deg_.push_back(rad * 180.0 / M_PI);
   }
+  for (int s = 0; s < 2; ++s) {
+    const SideDiagnostics& d = tracker_.diagnostics().side[static_cast<size_t>(s)];
+    if (!d.foot || !d.measured) continue;
+    const auto front =
+        front_plane(d.plane, d.measured->foot_dir, tracker_.foot_points(s), forefoot_length_m_);
+    if (!front) continue;
+    if (const auto p = plane_pitch_along(*front, d.measured->foot_dir)) {
+      forefoot_deg_.push_back(*p * 180.0 / M_PI);
+    }
+  }
 }
 
 std::optional<StandingCalibration> StandingCalibrator::result(int min_samples) const {
   const auto need = static_cast<size_t>(std::max(1, min_samples));
-  if (elevation_deg_.size() < need || ankle_deg_.size() < need) return std::nullopt;
+  if (elevation_deg_.size() < need || ankle_deg_.size() < need || forefoot_deg_.size() < need) {
+    return std::nullopt;
+  }
   StandingCalibration c;
   c.elevation_offset_deg = standing_elevation_deg_ - median(elevation_deg_);
   c.ankle_angle_offset_deg = standing_ankle_angle_deg_ - median(ankle_deg_);
+  c.forefoot_elevation_offset_deg = standing_elevation_deg_ - median(forefoot_deg_);
   c.samples = static_cast<int>(elevation_deg_.size());
   return c;
 }
@@ -50,6 +65,7 @@ LegsFeetKinectParams StandingCalibrator::apply(LegsFeetKinectParams params,
                                                const StandingCalibration& c) {
   params.elevation_offset_deg = c.elevation_offset_deg;
   params.ankle_angle_offset_deg = c.ankle_angle_offset_deg;
+  params.forefoot_elevation_offset_deg = c.forefoot_elevation_offset_deg;
   return params;
 }
 

@@ -3,8 +3,9 @@
 // the rollator before walking (seed 000 initialises its model on the first frames). The tracker
 // runs on those frames with no angle offsets and no rollator mask (a still subject would be masked
 // as the rollator), and the offsets are what makes the median raw angles read the standing
-// references of the parameters (standing_elevation_deg, standing_ankle_angle_deg). Ground truth
-// plays no part.
+// references of the parameters (standing_elevation_deg, standing_ankle_angle_deg); the forefoot
+// offset makes the plane of each foot's front forefoot_length_m read the same reference. Ground
+// truth plays no part.
 
 #include <optional>
 #include <vector>
@@ -16,6 +17,7 @@ namespace gaitbench::algorithms::legs_feet_kinect {
 struct StandingCalibration {
   double elevation_offset_deg = 0.0;
   double ankle_angle_offset_deg = 0.0;
+  double forefoot_elevation_offset_deg = 0.0;  // the front forefoot_length_m's plane
   int samples = 0;  // foot angles (both sides) the medians were taken over
 };
 
@@ -33,8 +35,9 @@ class StandingCalibrator {
  private:
   double standing_elevation_deg_;
   double standing_ankle_angle_deg_;
+  double forefoot_length_m_;
   LegsFeetKinectTracker tracker_;
-  std::vector<double> elevation_deg_, ankle_deg_;
+  std::vector<double> elevation_deg_, ankle_deg_, forefoot_deg_;
 };
 
 }  // namespace gaitbench::algorithms::legs_feet_kinect

@@ -369,8 +369,11 @@ TEST(LegsFeetKinectTrackerTest, DISABLED_Diagnose) {
   LegsFeetKinectParams params = test_params();
   if (std::getenv("LFK_CALIBRATE") != nullptr) {  // this subject's own standing calibration
     const StandingCalibration c = calibrate(params, sets);
-    std::printf("standing calibration: elevation offset %.2f, ankle angle offset %.2f deg (%d)\n",
-                c.elevation_offset_deg, c.ankle_angle_offset_deg, c.samples);
+    std::printf(
+        "standing calibration: elevation offset %.2f, ankle angle offset %.2f, forefoot elevation "
+        "offset %.2f deg (%d)\n",
+        c.elevation_offset_deg, c.ankle_angle_offset_deg, c.forefoot_elevation_offset_deg,
+        c.samples);
     params = StandingCalibrator::apply(params, c);
   }
   const SceneScore s = run_scene(sets, frames != nullptr ? std::atoi(frames) : 150, corrupt_frame,
@@ -391,9 +394,12 @@ TEST(LegsFeetKinectTrackerTest, DISABLED_Diagnose) {
 TEST(LegsFeetKinectTrackerTest, DefaultOffsetsAreTheStandingCalibration) {
   const LegsFeetKinectParams defaults;
   const StandingCalibration c = calibrate(defaults, {});
-  std::printf("standing calibration: elevation offset %.2f, ankle angle offset %.2f deg (%d)\n",
-              c.elevation_offset_deg, c.ankle_angle_offset_deg, c.samples);
+  std::printf(
+      "standing calibration: elevation offset %.2f, ankle angle offset %.2f, forefoot elevation "
+      "offset %.2f deg (%d)\n",
+      c.elevation_offset_deg, c.ankle_angle_offset_deg, c.forefoot_elevation_offset_deg, c.samples);
   EXPECT_GT(c.samples, 60);
+  EXPECT_NEAR(c.forefoot_elevation_offset_deg, defaults.forefoot_elevation_offset_deg, 0.3);
   EXPECT_NEAR(c.elevation_offset_deg, defaults.elevation_offset_deg, 0.3);
   EXPECT_NEAR(c.ankle_angle_offset_deg, defaults.ankle_angle_offset_deg, 0.3);
 }
