@@ -79,5 +79,38 @@ TEST(BonesTest, PlanePitchAlongTheFootHeadingIsThePitchOfAPitchedFoot) {
   EXPECT_FALSE(plane_pitch_along(wall, along).has_value());
 }
 
+// A foot top like the body model's, pitched 50 deg down and turned 30 deg: steep over the instep
+// (20 deg against the sole) behind u = 0.14 m from the heel, gentle over the toes (5 deg) in front.
+// The whole foot's plane is about 0.20 m long; the front 6 cm's plane has the toes' slope.
+TEST(BonesTest, ExtentAndFrontPlaneOfAFootTop) {
+  const double pitch = -50.0 * M_PI / 180.0, yaw = 30.0 * M_PI / 180.0;
+  const Eigen::Vector3d along(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
+                              std::sin(pitch));
+  const Eigen::Vector3d across(-std::sin(yaw), std::cos(yaw), 0);
+  const Eigen::Vector3d up = along.cross(across).normalized();
+  ASSERT_GT(up.z(), 0.0);
+  const Eigen::Vector3d heel(-0.5, 0.1, 0.25);
+  std::vector<Eigen::Vector3f> pts;
+  const double instep = std::tan(20.0 * M_PI / 180.0), toes = std::tan(5.0 * M_PI / 180.0);
+  for (int k = 0; k <= 100; ++k) {
+    const double u = 0.002 * k;  // 0 to 0.20 m from the heel
+    const double top = u < 0.14 ? 0.08 - instep * u : 0.08 - instep * 0.14 - toes * (u - 0.14);
+    for (int w = -3; w <= 3; ++w) {
+      pts.push_back((heel + along * u + across * (0.01 * w) + up * top).cast<float>());
+    }
+  }
+  const Plane whole = fit_plane(pts);
+  EXPECT_NEAR(extent_along(whole, along, pts), 0.20, 0.01);  // along the plane's own slope
+  const auto whole_pitch = plane_pitch_along(whole, along);
+  ASSERT_TRUE(whole_pitch.has_value());
+  EXPECT_LT(*whole_pitch, pitch - 10.0 * M_PI / 180.0);  // steeper than the sole: the instep
+  const auto front = front_plane(whole, along, pts, 0.06);
+  ASSERT_TRUE(front.has_value());
+  EXPECT_NEAR(*plane_pitch_along(*front, along), pitch - 5.0 * M_PI / 180.0, 1e-4);
+  EXPECT_NEAR(extent_along(*front, along, pts), 0.20, 0.01);        // all the points, on its plane
+  EXPECT_FALSE(front_plane(whole, along, pts, -0.01).has_value());  // no point that far in front
+  EXPECT_EQ(extent_along(whole, Eigen::Vector3d(0, 0, 1), pts), 0.0);
+}
+
 }  // namespace
 }  // namespace gaitbench::algorithms::legs_feet_kinect

@@ -347,6 +347,12 @@ TEST(LegsFeetKinectTrackerTest, HoldsOnVariations) {
     ASSERT_GT(visible, 0) << sets[0];
     EXPECT_GT(static_cast<double>(s.estimated[0] + s.estimated[1]) / visible, 0.8) << sets[0];
     EXPECT_LT(percentile(s.elevation_deg, 0.5), 6.0) << sets[0];
+    // Issue 7's bar, steppage included (measured 0.932-0.985 on these six).
+    const double share =
+        static_cast<double>(std::count_if(s.elevation_deg.begin(), s.elevation_deg.end(),
+                                          [](double e) { return e < 5.0; })) /
+        static_cast<double>(s.elevation_deg.size());
+    EXPECT_GT(share, 0.9) << sets[0];
   }
 }
 

@@ -114,6 +114,40 @@ TEST(SegmentationTest, TwoMembersLeftAndRightNoiseDiscarded) {
   }
 }
 
+// A member hanging clear of the foot band (steppage's swing: the foot toe down, its lowest point
+// 9 cm up): grid rows are heights from 0.09 to 0.40 m, one connected sheet. The foot band below
+// foot_seed_max_height_m is empty, so the foot part is the cells within foot_seed_band_m of the
+// member's bottom; the leg part is unchanged; with the band 0 there is no foot part.
+TEST(SegmentationTest, LiftedMemberIsSeededFromItsBottom) {
+  PointGrid grid;
+  grid.width = 40;
+  grid.height = 63;
+  grid.step = 2;
+  grid.p_R.resize(static_cast<size_t>(grid.width * grid.height));
+  grid.cls.assign(grid.p_R.size(), CellClass::kOmega);
+  for (int j = 0; j < grid.height; ++j)
+    for (int i = 0; i < grid.width; ++i)
+      grid.p_R[static_cast<size_t>(grid.index(i, j))] =
+          Eigen::Vector3f(-0.5f, 0.05f + 0.002f * i, 0.09f + 0.005f * j);
+  LegsFeetKinectParams params;
+  params.foot_seed_band_m = 0.05;
+  ASSERT_LT(params.foot_seed_max_height_m, 0.09);
+  std::array<MemberSeeds, 2> seeds;
+  Segmenter(params).segment(grid, seeds);
+  ASSERT_TRUE(seeds[kLeft].found);
+  const MemberSeeds& m = seeds[kLeft];
+  EXPECT_EQ(m.foot.size(), 10u * 40u);  // z 0.09 to 0.135: the rows below 0.09 + 0.05
+  for (int c : m.foot) EXPECT_LT(grid.p_R[static_cast<size_t>(c)].z(), 0.09f + 0.05f);
+  for (int c : m.leg) {
+    EXPECT_GE(grid.p_R[static_cast<size_t>(c)].z(),
+              static_cast<float>(params.leg_seed_min_height_m));
+  }
+  EXPECT_FALSE(m.leg.empty());
+  params.foot_seed_band_m = 0.0;
+  Segmenter(params).segment(grid, seeds);
+  EXPECT_TRUE(seeds[kLeft].foot.empty());
+}
+
 TEST(FloorModelTest, GroundIsRemovedAndStaticPixelsAreMaskedOnce) {
   const sim::PinholeCamera cam;
   const sim::Pose X_RC = testing::scene_X_RC();
