@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 namespace gaitbench::algorithms::legs_feet_kinect {
@@ -62,6 +63,29 @@ Normal accumulate(std::span<const Eigen::Vector3f> points, const Cylinder& cyl, 
   }
   n.H = n.H.selfadjointView<Eigen::Lower>();
   return n;
+}
+
+// Levenberg-Marquardt's step acceptance, shared by the single and the joint fit: a step that
+// lowers the cost is taken and the damping relaxed (x 0.3, down to 1e-9), else the damping grows
+// (x 10). The fit is done when a taken step gains less than 1e-7 of the cost or moves less than
+// `min_step` (0: never), or when the damping passes 1e8.
+struct LmStep {
+  bool accept = false;
+  bool done = false;
+};
+
+LmStep lm_step(double cost, double trial_cost, double step_norm, double min_step, double& lambda) {
+  LmStep r;
+  if (trial_cost < cost) {
+    r.accept = true;
+    const double gain = (cost - trial_cost) / std::max(cost, 1e-30);
+    lambda = std::max(lambda * 0.3, 1e-9);
+    r.done = gain < 1e-7 || step_norm < min_step;
+  } else {
+    lambda *= 10.0;
+    r.done = lambda > 1e8;
+  }
+  return r;
 }
 
 void apply(Cylinder& c, const double* dx) {
@@ -134,21 +158,14 @@ CylinderFitSummary fit_cylinder(std::span<const Eigen::Vector3f> points, Cylinde
     Cylinder trial = cyl;
     apply(trial, dx.data());
     const Normal nt = accumulate(points, trial, true);
-    if (nt.cost < n.cost) {
-      const double gain = (n.cost - nt.cost) / std::max(n.cost, 1e-30);
+    const LmStep step = lm_step(n.cost, nt.cost, dx.norm(), 1e-8, lambda);
+    if (step.accept) {
       cyl = trial;
       n = nt;
-      lambda = std::max(lambda * 0.3, 1e-9);
-      if (gain < 1e-7 || dx.norm() < 1e-8) {
-        sum.converged = true;
-        break;
-      }
-    } else {
-      lambda *= 10.0;
-      if (lambda > 1e8) {
-        sum.converged = true;
-        break;
-      }
+    }
+    if (step.done) {
+      sum.converged = true;
+      break;
     }
   }
   sum.cost = n.cost;
@@ -191,24 +208,17 @@ CylinderFitSummary fit_cylinder_pair(std::span<const Eigen::Vector3f> left,
     apply(tl, xl);
     apply(tr, xr);
     const Normal ntl = accumulate(left, tl, true), ntr = accumulate(right, tr, true);
-    const double cost = nl.cost + nr.cost, trial_cost = ntl.cost + ntr.cost;
-    if (trial_cost < cost) {
-      const double gain = (cost - trial_cost) / std::max(cost, 1e-30);
+    // The joint fit stops on the gain alone (min_step 0), as it always has.
+    const LmStep step = lm_step(nl.cost + nr.cost, ntl.cost + ntr.cost, 0.0, 0.0, lambda);
+    if (step.accept) {
       cyl_left = tl;
       cyl_right = tr;
       nl = ntl;
       nr = ntr;
-      lambda = std::max(lambda * 0.3, 1e-9);
-      if (gain < 1e-7) {
-        sum.converged = true;
-        break;
-      }
-    } else {
-      lambda *= 10.0;
-      if (lambda > 1e8) {
-        sum.converged = true;
-        break;
-      }
+    }
+    if (step.done) {
+      sum.converged = true;
+      break;
     }
   }
   sum.cost = nl.cost + nr.cost;
