@@ -37,6 +37,8 @@ const std::vector<Entry>& entries() {
       {{"min_member_cells", "cells", "smaller connected sets are noise"}, &P::min_member_cells},
       {{"foot_seed_max_height_m", "m", "foot part of a member: below this height"},
        &P::foot_seed_max_height_m},
+      {{"bones_from_lifted_foot", "", "a foot seeded from the member's bottom makes bones"},
+       &P::bones_from_lifted_foot},
       {{"foot_seed_band_m", "m", "no foot part below that: within this of the member's bottom"},
        &P::foot_seed_band_m},
       {{"leg_seed_min_height_m", "m", "leg part of a member: above this height"},

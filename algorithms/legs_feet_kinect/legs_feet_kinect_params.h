@@ -36,6 +36,11 @@ struct LegsFeetKinectParams {
                                    // foot_seed_max_height_m (a foot lifted toe down, steppage's
                                    // swing: all of it above 7 cm) takes as its foot part its cells
                                    // within this of its lowest point, below the leg part; 0 = none
+  bool bones_from_lifted_foot = false;  // such a foot part (its plane over the toes only) also
+                                        // makes bones for the filter; false, the elevation only:
+                                        // the ankle where the leg meets a plane over the toes
+                                        // put steppage's ankle angle MAE at 10.2 deg, not 8.4
+                                        // (elevation within 5 deg 92.1 %, 92.9 without; ours)
   double leg_seed_min_height_m = 0.16;  // m; the leg part: its cells between these heights
   double leg_seed_max_height_m = 0.45;  // m  (Fig. 4b: two distinct image areas)
 

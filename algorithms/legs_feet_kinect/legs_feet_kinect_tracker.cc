@@ -205,7 +205,8 @@ Estimate LegsFeetKinectTracker::process(const FrameSet& frames) {
     }
     for (int s = 0; s < 2; ++s) {
       SideDiagnostics& d = diag_.side[static_cast<size_t>(s)];
-      if (d.leg && d.foot) {
+      if (d.leg && d.foot &&
+          (params_.bones_from_lifted_foot || !seeds_[static_cast<size_t>(s)].foot_from_bottom)) {
         d.measured = bone_builder_.build(d.cylinder, d.plane, foot_points_[static_cast<size_t>(s)],
                                          params_.leg_point_distance_m);
         // A failed fit: the ankle off the ground-to-knee band, or a foot longer than a foot.

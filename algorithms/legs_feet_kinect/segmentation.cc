@@ -10,6 +10,7 @@ void Segmenter::segment(const PointGrid& grid, std::array<MemberSeeds, 2>& seeds
     s.found = false;
     s.leg.clear();
     s.foot.clear();
+    s.foot_from_bottom = false;
     s.mean_y = 0;
   }
   const int n = grid.width * grid.height;
@@ -103,6 +104,7 @@ void Segmenter::segment(const PointGrid& grid, std::array<MemberSeeds, 2>& seeds
     if (params_.foot_seed_band_m > 0 && static_cast<int>(s.foot.size()) < params_.min_foot_cells) {
       const float top = std::min(bottom + static_cast<float>(params_.foot_seed_band_m), leg_low);
       s.foot.clear();
+      s.foot_from_bottom = true;
       for (int k = k0; k < k1; ++k) {
         const int c = cells_[static_cast<size_t>(k)];
         if (grid.p_R[static_cast<size_t>(c)].z() < top) s.foot.push_back(c);

@@ -17,9 +17,10 @@ enum Side : int { kLeft = 0, kRight = 1 };
 
 struct MemberSeeds {
   bool found = false;
-  std::vector<int> leg;   // cell indices
-  std::vector<int> foot;  // cell indices
-  double mean_y = 0;      // m, rollator frame
+  std::vector<int> leg;           // cell indices
+  std::vector<int> foot;          // cell indices
+  bool foot_from_bottom = false;  // the foot part is the member's lowest cells (foot_seed_band_m)
+  double mean_y = 0;              // m, rollator frame
 };
 
 class Segmenter {

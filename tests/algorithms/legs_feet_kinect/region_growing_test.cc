@@ -137,6 +137,7 @@ TEST(SegmentationTest, LiftedMemberIsSeededFromItsBottom) {
   ASSERT_TRUE(seeds[kLeft].found);
   const MemberSeeds& m = seeds[kLeft];
   EXPECT_EQ(m.foot.size(), 10u * 40u);  // z 0.09 to 0.135: the rows below 0.09 + 0.05
+  EXPECT_TRUE(m.foot_from_bottom);
   for (int c : m.foot) EXPECT_LT(grid.p_R[static_cast<size_t>(c)].z(), 0.09f + 0.05f);
   for (int c : m.leg) {
     EXPECT_GE(grid.p_R[static_cast<size_t>(c)].z(),
@@ -146,6 +147,7 @@ TEST(SegmentationTest, LiftedMemberIsSeededFromItsBottom) {
   params.foot_seed_band_m = 0.0;
   Segmenter(params).segment(grid, seeds);
   EXPECT_TRUE(seeds[kLeft].foot.empty());
+  EXPECT_FALSE(seeds[kLeft].foot_from_bottom);
 }
 
 TEST(FloorModelTest, GroundIsRemovedAndStaticPixelsAreMaskedOnce) {
