@@ -37,6 +37,10 @@ const std::vector<Entry>& entries() {
       {{"min_member_cells", "cells", "smaller connected sets are noise"}, &P::min_member_cells},
       {{"foot_seed_max_height_m", "m", "foot part of a member: below this height"},
        &P::foot_seed_max_height_m},
+      {{"bones_from_lifted_foot", "bool", "a foot seeded from the member's bottom makes bones"},
+       &P::bones_from_lifted_foot},
+      {{"foot_seed_band_m", "m", "no foot part below that: within this of the member's bottom"},
+       &P::foot_seed_band_m},
       {{"leg_seed_min_height_m", "m", "leg part of a member: above this height"},
        &P::leg_seed_min_height_m},
       {{"leg_seed_max_height_m", "m", "leg part of a member: below this height"},
@@ -59,7 +63,7 @@ const std::vector<Entry>& entries() {
        &P::max_leg_tilt_deg},
       {{"max_foot_length_m", "m", "ankle-to-toe longer than this is a failed fit"},
        &P::max_foot_length_m},
-      {{"elevation_offset_deg", "deg", "added to the ankle-to-toe pitch (standing calibration)"},
+      {{"elevation_offset_deg", "deg", "added to the raw foot pitch (standing calibration)"},
        &P::elevation_offset_deg},
       {{"ankle_angle_offset_deg", "deg", "added to the raw ankle angle (standing calibration)"},
        &P::ankle_angle_offset_deg},
@@ -69,6 +73,17 @@ const std::vector<Entry>& entries() {
       {{"plane_pitch_gate_deg", "deg",
         "foot plane pitch used only this close to the ankle-to-toe pitch"},
        &P::plane_pitch_gate_deg},
+      {{"plane_gate_measured", "bool", "plane pitch also gated against the frame's own line"},
+       &P::plane_gate_measured},
+      {{"plane_gate_previous", "bool", "unmeasured: plane pitch also gated against the last pitch"},
+       &P::plane_gate_previous},
+      {{"forefoot_extent_m", "m", "a foot plane shorter than this along the foot is a forefoot's"},
+       &P::forefoot_extent_m},
+      {{"forefoot_length_m", "m", "standing calibration: the forefoot is the front this long"},
+       &P::forefoot_length_m},
+      {{"forefoot_elevation_offset_deg", "deg",
+        "added to a forefoot plane's pitch (standing calibration)"},
+       &P::forefoot_elevation_offset_deg},
       {{"standing_elevation_deg", "deg", "foot elevation of a flat standing foot (calibration)"},
        &P::standing_elevation_deg},
       {{"standing_ankle_angle_deg", "deg", "ankle angle of a standing subject (calibration)"},
@@ -113,6 +128,8 @@ void LegsFeetKinectParams::validate() const {
   require(min_member_cells >= 1, "min_member_cells", "must be >= 1");
   require(foot_seed_max_height_m > floor_margin_m, "foot_seed_max_height_m",
           "must be > floor_margin_m");
+  require(foot_seed_band_m >= 0 && foot_seed_band_m < leg_seed_min_height_m, "foot_seed_band_m",
+          "must be in [0, leg_seed_min_height_m)");
   require(leg_seed_min_height_m >= foot_seed_max_height_m, "leg_seed_min_height_m",
           "must be >= foot_seed_max_height_m");
   require(leg_seed_max_height_m > leg_seed_min_height_m, "leg_seed_max_height_m",
@@ -135,6 +152,10 @@ void LegsFeetKinectParams::validate() const {
   require(std::abs(ankle_angle_offset_deg) < 45, "ankle_angle_offset_deg", "must be in (-45, 45)");
   require(plane_pitch_gate_deg > 0 && plane_pitch_gate_deg <= 180, "plane_pitch_gate_deg",
           "must be in (0, 180]");
+  require(forefoot_extent_m >= 0, "forefoot_extent_m", "must be >= 0");
+  require(forefoot_length_m > 0, "forefoot_length_m", "must be > 0");
+  require(std::abs(forefoot_elevation_offset_deg) < 45, "forefoot_elevation_offset_deg",
+          "must be in (-45, 45)");
   require(std::abs(standing_elevation_deg) < 45, "standing_elevation_deg", "must be in (-45, 45)");
   require(std::abs(standing_ankle_angle_deg) < 45, "standing_ankle_angle_deg",
           "must be in (-45, 45)");

@@ -46,6 +46,7 @@ void LegsFeetKinectTracker::reset() {
   for (auto& f : filters_) f.reset();
   for (auto& d : event_detectors_) d.reset();
   frames_unmeasured_ = {0, 0};
+  last_pitch_ = {};
   rejections_ = {};
   last_ns_.reset();
   diag_ = {};
@@ -110,6 +111,8 @@ void LegsFeetKinectTracker::filter_side(int s, double dt, Estimate& out) {
     f.apply_constraints();
   }
   frames_unmeasured_[si] = measured ? 0 : frames_unmeasured_[si] + 1;
+  const std::optional<double> last_pitch = last_pitch_[si];
+  last_pitch_[si].reset();
   if (!f.initialised() || frames_unmeasured_[si] > params_.max_coast_frames) {
     if (frames_unmeasured_[si] > params_.max_coast_frames) f.reset();
     return;
@@ -122,13 +125,32 @@ void LegsFeetKinectTracker::filter_side(int s, double dt, Estimate& out) {
   // The foot axis: ankle to toe of the filtered bones.
   const Eigen::Vector3d axis = toe - ankle;
   double pitch = std::atan2(axis.z(), std::hypot(axis.x(), axis.y()));
+  double offset_deg = params_.elevation_offset_deg;
   if (params_.elevation_from_plane && d.foot) {
     const Eigen::Vector3d heading = d.measured ? d.measured->foot_dir : axis;
     const auto p = plane_pitch_along(d.plane, heading);
+    d.foot_extent_m = extent_along(d.plane, heading, foot_points_[si]);
     // A plane far from the filtered foot axis took in the shank (the leg fit fails with it).
-    if (p && std::abs(*p - pitch) <= params_.plane_pitch_gate_deg * M_PI / 180.0) pitch = *p;
+    const double gate = params_.plane_pitch_gate_deg * M_PI / 180.0;
+    bool near = p && std::abs(*p - pitch) <= gate;
+    if (p && !near && params_.plane_gate_measured && d.measured) {
+      const Eigen::Vector3d m = d.measured->toe - d.measured->ankle;
+      near = std::abs(*p - std::atan2(m.z(), std::hypot(m.x(), m.y()))) <= gate;
+    }
+    if (p && !near && params_.plane_gate_previous && !d.measured && last_pitch &&
+        d.foot_extent_m >= params_.forefoot_extent_m) {
+      near = std::abs(*p - *last_pitch) <= gate;
+    }
+    if (near) {
+      pitch = *p;
+      // A plane over the forefoot only (push-off, a foot hanging toe down) is flatter against
+      // the sole than the whole foot's top: its own standing offset.
+      if (d.foot_extent_m < params_.forefoot_extent_m)
+        offset_deg = params_.forefoot_elevation_offset_deg;
+    }
   }
-  out.angles_rad.emplace_back(kElevation[s], pitch + params_.elevation_offset_deg * M_PI / 180.0);
+  last_pitch_[si] = pitch;
+  out.angles_rad.emplace_back(kElevation[s], pitch + offset_deg * M_PI / 180.0);
   out.angles_rad.emplace_back(kBearing[s], std::atan2(axis.y(), axis.x()));
   const Eigen::Vector3d w = (leg - ankle).normalized();
   const double c = std::clamp(w.dot(axis.normalized()), -1.0, 1.0);
@@ -183,7 +205,8 @@ Estimate LegsFeetKinectTracker::process(const FrameSet& frames) {
     }
     for (int s = 0; s < 2; ++s) {
       SideDiagnostics& d = diag_.side[static_cast<size_t>(s)];
-      if (d.leg && d.foot) {
+      if (d.leg && d.foot &&
+          (params_.bones_from_lifted_foot || !seeds_[static_cast<size_t>(s)].foot_from_bottom)) {
         d.measured = bone_builder_.build(d.cylinder, d.plane, foot_points_[static_cast<size_t>(s)],
                                          params_.leg_point_distance_m);
         // A failed fit: the ankle off the ground-to-knee band, or a foot longer than a foot.

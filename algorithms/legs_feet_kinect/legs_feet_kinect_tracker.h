@@ -34,6 +34,7 @@ struct SideDiagnostics {
   Cylinder cylinder;
   Plane plane;
   std::optional<Bones> measured;  // before the filter
+  double foot_extent_m = 0.0;     // the foot points' extent along the heading on their plane
   KalmanUpdate update;
   bool reported = false;
 };
@@ -55,6 +56,10 @@ class LegsFeetKinectTracker final : public Tracker {
   const FrameDiagnostics& diagnostics() const { return diag_; }
   // X3 of the side's filter in the rollator frame, when reported in the last frame.
   std::optional<Eigen::Vector3d> leg_point(int side) const;
+  // The side's foot points of the last frame (the foot plane's set).
+  const std::vector<Eigen::Vector3f>& foot_points(int side) const {
+    return foot_points_[static_cast<size_t>(side)];
+  }
 
  private:
   void measure_side(int side);
@@ -71,7 +76,8 @@ class LegsFeetKinectTracker final : public Tracker {
   std::array<SideFilter, 2> filters_;
   std::array<GaitEventDetector, 2> event_detectors_;  // heel strike, toe off per side
   std::array<int, 2> frames_unmeasured_{};
-  std::array<std::array<int, 3>, 2> rejections_{};  // consecutive rejections per point
+  std::array<std::optional<double>, 2> last_pitch_;  // raw pitch reported the frame before, rad
+  std::array<std::array<int, 3>, 2> rejections_{};   // consecutive rejections per point
   std::optional<int64_t> last_ns_;
   FrameDiagnostics diag_;
 };
