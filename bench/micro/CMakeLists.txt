@@ -34,3 +34,5 @@ gaitbench_add_benchmark(legs_feet_kinect_benchmark LIBS gaitbench_algorithms gai
 target_compile_definitions(legs_feet_kinect_benchmark PRIVATE GAITBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gaitbench_add_benchmark(png_encoder_benchmark LIBS gaitbench_datasets)
 target_compile_definitions(png_encoder_benchmark PRIVATE GAITBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gaitbench_add_benchmark(render_clean_depth_benchmark OWN_MAIN LIBS gaitbench_sim)
+target_compile_definitions(render_clean_depth_benchmark PRIVATE GAITBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

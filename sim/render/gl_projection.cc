@@ -18,4 +18,12 @@ Eigen::Matrix4d pinhole_gl_projection(const PinholeCamera& camera, double near_m
   return P;
 }
 
+Eigen::Matrix4d pinhole_gl_projection_reverse_z(const PinholeCamera& camera, double near_m,
+                                                double far_m) {
+  Eigen::Matrix4d P = pinhole_gl_projection(camera, near_m, far_m);
+  P(2, 2) = -near_m / (far_m - near_m);
+  P(2, 3) = far_m * near_m / (far_m - near_m);
+  return P;
+}
+
 }  // namespace gaitbench::sim

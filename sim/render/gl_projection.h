@@ -25,4 +25,16 @@ namespace gaitbench::sim {
 // clip = P * [p_C; 1]. Requires near_m > 0 and far_m > near_m (the caller validates).
 Eigen::Matrix4d pinhole_gl_projection(const PinholeCamera& camera, double near_m, double far_m);
 
+// The same x, y and w rows with a reversed z for a float depth buffer under
+// glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE), where window depth is z_clip / w_clip as it is:
+//
+//   z_clip = a z + b,  a = -n / (f - n),  b = f n / (f - n)    so  depth = a + b / z,
+//
+// 1 at the near plane and 0 at the far one (depth test GL_GREATER, cleared to 0). Depth is affine
+// in 1/z, and a float's relative precision is the same at every magnitude, so near 0 (far away) it
+// keeps about 2^-24 of z: 0.3 um at 4 m, where the conventional [-1, 1] mapping, crowded against
+// 1, keeps only ~0.02 mm. z = b / (depth - a) recovers the optical depth (linearise_reverse_z).
+Eigen::Matrix4d pinhole_gl_projection_reverse_z(const PinholeCamera& camera, double near_m,
+                                                double far_m);
+
 }  // namespace gaitbench::sim

@@ -23,6 +23,7 @@
 #include <unordered_map>
 
 #include "sim/core/errors.h"
+#include "sim/render/depth_linearise.h"
 #include "sim/render/gl_projection.h"
 
 namespace gaitbench::sim {
@@ -37,24 +38,18 @@ constexpr const char* kVertexShader = R"glsl(#version 330 core
 layout(location = 0) in vec3 position_M;
 layout(location = 1) in uint label_in;
 uniform mat4 model_view;   // X_CM, composed in double on the CPU: camera-relative, small numbers
-uniform mat4 projection;   // pinhole intrinsics, see gl_projection.h
-out float z_C;             // optical depth, interpolated perspective-correctly (it is affine in 3D)
+uniform mat4 projection;   // pinhole intrinsics, reversed z (see gl_projection.h)
 flat out uint label_v;     // every vertex of a triangle carries the same label
 void main() {
-  vec4 p_C = model_view * vec4(position_M, 1.0);
-  z_C = p_C.z;
   label_v = label_in;
-  gl_Position = projection * p_C;
+  gl_Position = projection * (model_view * vec4(position_M, 1.0));
 }
 )glsl";
 
 constexpr const char* kFragmentShader = R"glsl(#version 330 core
-in float z_C;
 flat in uint label_v;
-layout(location = 0) out float depth_out;  // R32F attachment: metres along the optical axis
-layout(location = 1) out uint label_out;   // R8UI attachment
+layout(location = 0) out uint label_out;  // R8UI attachment; depth comes from the depth buffer
 void main() {
-  depth_out = z_C;
   label_out = label_v;
 }
 )glsl";
@@ -86,6 +81,16 @@ void check_gl(const char* where) {
   std::snprintf(code, sizeof(code), "0x%04x", first);
   throw RuntimeFailure(std::string("OsmesaRenderer: ") + gl_error_name(first) + " (" + code +
                        ") in " + where);
+}
+
+bool has_extension(const char* name) {
+  GLint count = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count; ++i) {
+    const GLubyte* e = glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i));
+    if (e != nullptr && std::string(reinterpret_cast<const char*>(e)) == name) return true;
+  }
+  return false;
 }
 
 std::string gl_string(GLenum name) {
@@ -227,10 +232,23 @@ OsmesaRenderer::OsmesaRenderer(const OsmesaRendererOptions& options) : options_(
                            ", need 3.3 core or later");
     }
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size_);
+    if (!has_extension("GL_ARB_clip_control") && (major < 4 || (major == 4 && minor < 5))) {
+      throw RuntimeFailure("OsmesaRenderer: OpenGL " + gl_version_ +
+                           " lacks glClipControl (GL 4.5 or ARB_clip_control), needed for the "
+                           "reversed-z depth buffer the depth image is read from");
+    }
     create_program();
-    // Fixed state, set once: the context belongs to this renderer alone.
+    // Fixed state, set once: the context belongs to this renderer alone. Reversed z in a float
+    // depth buffer (gl_projection.h): window depth is z_clip / w_clip, 1 at near, 0 at far.
+    // libOSMesa does not export this GL 4.5 entry point: fetch it.
+    const auto clip_control =
+        reinterpret_cast<PFNGLCLIPCONTROLPROC>(OSMesaGetProcAddress("glClipControl"));
+    if (clip_control == nullptr) {
+      throw RuntimeFailure("OsmesaRenderer: OSMesaGetProcAddress found no glClipControl");
+    }
+    clip_control(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
+    glDepthFunc(GL_GREATER);
     // Culling is enabled per item, for closed meshes only (see render()). The projection maps
     // optical y to window y unflipped, which mirrors the image: triangles that wind
     // counter-clockwise seen from outside arrive clockwise in window coordinates.
@@ -395,8 +413,8 @@ bool OsmesaRenderer::is_closed(MeshHandle mesh) const {
 
 void OsmesaRenderer::destroy_target(Target& target) {
   glDeleteFramebuffers(1, &target.framebuffer);
-  const GLuint renderbuffers[] = {target.depth_colour, target.label, target.depth_test};
-  glDeleteRenderbuffers(3, renderbuffers);
+  const GLuint renderbuffers[] = {target.label, target.depth};
+  glDeleteRenderbuffers(2, renderbuffers);
   target = Target{};
 }
 
@@ -425,21 +443,21 @@ OsmesaRenderer::Target& OsmesaRenderer::target_for(int width, int height) {
   target.last_used = frame_;
   glGenFramebuffers(1, &target.framebuffer);
   glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-  GLuint renderbuffers[3] = {0, 0, 0};
-  glGenRenderbuffers(3, renderbuffers);
-  target.depth_colour = renderbuffers[0];
-  target.label = renderbuffers[1];
-  target.depth_test = renderbuffers[2];
-  const GLenum formats[3] = {GL_R32F, GL_R8UI, GL_DEPTH_COMPONENT32F};
-  const GLenum attachments[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_DEPTH_ATTACHMENT};
-  for (int i = 0; i < 3; ++i) {
+  GLuint renderbuffers[2] = {0, 0};
+  glGenRenderbuffers(2, renderbuffers);
+  target.label = renderbuffers[0];
+  target.depth = renderbuffers[1];
+  const GLenum formats[2] = {GL_R8UI, GL_DEPTH_COMPONENT32F};
+  const GLenum attachments[2] = {GL_COLOR_ATTACHMENT0, GL_DEPTH_ATTACHMENT};
+  for (int i = 0; i < 2; ++i) {
     glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers[i]);
     glRenderbufferStorage(GL_RENDERBUFFER, formats[i], width, height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachments[i], GL_RENDERBUFFER, renderbuffers[i]);
   }
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
-  const GLenum draw_buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  glDrawBuffers(2, draw_buffers);  // framebuffer state: set once per target
+  const GLenum draw_buffer = GL_COLOR_ATTACHMENT0;
+  glDrawBuffers(1, &draw_buffer);  // framebuffer state: set once per target
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   const GLenum error = glGetError();
   if (status != GL_FRAMEBUFFER_COMPLETE || error != GL_NO_ERROR) {
@@ -487,15 +505,13 @@ void OsmesaRenderer::render(const RenderCamera& camera, std::span<const DrawItem
 
   glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
   glViewport(0, 0, width, height);
-  const GLfloat zero_depth[4] = {0.0f, 0.0f, 0.0f, 0.0f};  // 0 m = nothing hit
-  const GLuint zero_label[4] = {0, 0, 0, 0};               // label::kBackground
-  const GLfloat far_plane = 1.0f;
-  glClearBufferfv(GL_COLOR, 0, zero_depth);
-  glClearBufferuiv(GL_COLOR, 1, zero_label);
+  const GLuint zero_label[4] = {0, 0, 0, 0};  // label::kBackground
+  const GLfloat far_plane = 0.0f;             // reversed z; read back as 0 m = nothing hit
+  glClearBufferuiv(GL_COLOR, 0, zero_label);
   glClearBufferfv(GL_DEPTH, 0, &far_plane);
 
   const Eigen::Matrix4f projection =
-      pinhole_gl_projection(camera.intrinsics, camera.near_m, camera.far_m).cast<float>();
+      pinhole_gl_projection_reverse_z(camera.intrinsics, camera.near_m, camera.far_m).cast<float>();
   glUniformMatrix4fv(projection_location_, 1, GL_FALSE, projection.data());  // column-major
   // Composed in double, then rounded once: the matrix GL sees is relative to the camera, so a
   // scene 1 km from the world origin is drawn as precisely as one at the origin.
@@ -545,11 +561,11 @@ void OsmesaRenderer::render(const RenderCamera& camera, std::span<const DrawItem
   glBindVertexArray(0);
 
   // Window row 0 is image row v = 0 (see gl_projection.h), so rows land top first as they are.
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, width, height, GL_RED, GL_FLOAT, out.depth.data());
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, out.depth.data());
   glReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_BYTE, out.labels.data());
   check_gl("render");
+  // The matrix's z row as GL got it, so that the inverse undoes exactly what the shader computed.
+  linearise_reverse_z(out.depth.data(), out.depth.size(), projection(2, 2), projection(2, 3));
 }
 
 std::unique_ptr<Renderer> make_default_renderer() { return std::make_unique<OsmesaRenderer>(); }

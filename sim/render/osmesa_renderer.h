@@ -3,15 +3,19 @@
 //
 // Technique. Each mesh is uploaded once into a VAO (positions as float3, labels as a uint8 integer
 // attribute) with a uint32 index buffer. Each frame renders into a framebuffer object of the
-// camera's size with three attachments: R32F colour (the optical z of the fragment, metres),
-// R8UI colour (the label, a flat attribute) and a 32-bit float depth buffer used only for the
-// z-test. The depth image is the interpolated optical z itself, not the depth buffer, so there is
-// no non-linear depth to undo and no loss of precision at range. The model-view of every item is
-// composed in double on the CPU as X_CW * X_WM, so the matrix handed to GL is camera-relative and
-// large world coordinates cost no float precision. The projection is built exactly from the
-// pinhole intrinsics so that pixel centres follow the OpenCV convention and read-back rows come out
-// top first (sim/render/gl_projection.h). Both images are read with one glReadPixels each straight
-// into the caller's RenderOutput; nothing is allocated per frame once a resolution has been seen.
+// camera's size with two attachments: R8UI colour (the label, a flat attribute) and a 32-bit
+// float depth buffer with reversed z (glClipControl zero-to-one, 1 at near, 0 at far, test
+// GL_GREATER), whose window depth a + b / z keeps about 2^-24 of z at any range
+// (gl_projection.h). The depth image is that buffer, read back and turned into metres with
+// z = b / (depth - a) (depth_linearise.h); a separate R32F attachment for the optical z would cost
+// llvmpipe a second colour store per fragment, a clear and a read-back (13 % of the render's
+// instructions on the reference Kinect scene) for no gain in precision. The model-view of every
+// item is composed in double on the CPU as X_CW * X_WM, so the matrix handed to GL is
+// camera-relative and large world coordinates cost no float precision. The projection is built
+// exactly from the pinhole intrinsics so that pixel centres follow the OpenCV convention and
+// read-back rows come out top first (sim/render/gl_projection.h). Both images are read with one
+// glReadPixels each straight into the caller's RenderOutput (the depth then linearised in place);
+// nothing is allocated per frame once a resolution has been seen.
 //
 // llvmpipe's cost here is mostly per triangle (setup and binning), so back faces are culled where
 // that cannot change the image: for meshes found closed and consistently wound at upload, and only
@@ -80,9 +84,8 @@ class OsmesaRenderer final : public Renderer {
     int width = 0;
     int height = 0;
     unsigned int framebuffer = 0;
-    unsigned int depth_colour = 0;  // R32F renderbuffer: optical z, metres
-    unsigned int label = 0;         // R8UI renderbuffer
-    unsigned int depth_test = 0;    // DEPTH_COMPONENT32F renderbuffer
+    unsigned int label = 0;  // R8UI renderbuffer
+    unsigned int depth = 0;  // DEPTH_COMPONENT32F renderbuffer, reversed z
     uint64_t last_used = 0;
   };
 

@@ -25,6 +25,7 @@
 #include "sim/core/part_labels.h"
 #include "sim/core/pose.h"
 #include "sim/core/units.h"
+#include "sim/render/depth_linearise.h"
 #include "sim/render/gl_projection.h"
 
 namespace gaitbench::sim {
@@ -270,6 +271,85 @@ TEST(OsmesaRendererTest, TaperedCapsuleSideOnMatchesCylinderDepth) {
   EXPECT_LT(max_error, 1e-3) << "max error " << max_error << " m";
 }
 
+// The depth image comes from a reversed-z float depth buffer (gl_projection.h), so its precision
+// must hold at range: a floor of 1 m tiles (as sim/world builds it) seen from 0.8 m up, pitched
+// 10 deg down so that rows run from about 1.3 m out to the far edge 12 m away, and a box standing
+// on it, against the analytic ray-plane and ray-box (slab) depths. The Kinect model quantises on a
+// disparity grid whose step at 4 m is about 25 mm; the render must stay far below that.
+TEST(OsmesaRendererTest, FloorAndBoxAtRangeMatchAnalyticDepth) {
+  OsmesaRenderer renderer;
+  const MeshHandle floor = renderer.upload(make_quad(24.0, 24.0, label::kFloor, 24));
+  const Eigen::Vector3d box_size(0.4, 0.6, 0.5);
+  const MeshHandle box = renderer.upload(make_box(box_size, label::kTarget));
+  const Pose X_WB = make_pose(Eigen::Vector3d(3.5, 0.3, 0.25),
+                              rotation_from_rpy(0.0, 0.0, deg_to_rad(30.0)));  // box on the floor
+  const std::array<DrawItem, 2> items = {DrawItem{floor, Pose::Identity()}, DrawItem{box, X_WB}};
+  // Body frame x forward, y left, z up, 0.8 m over the floor; optical frame from it.
+  const Pose X_WC = make_pose_xyz_rpy(Eigen::Vector3d(0.0, 0.0, 0.8),
+                                      Eigen::Vector3d(0.0, deg_to_rad(10.0), 0.0)) *
+                    body_to_optical();
+  const PinholeCamera camera = kinect_camera();
+  RenderOutput out;
+  renderer.render(render_camera(camera, X_WC), items, out);
+
+  const Pose X_CW = X_WC.inverse();
+  const Pose X_BC = X_WB.inverse() * X_WC;
+  const Eigen::Vector3d floor_p0 = X_CW * Eigen::Vector3d::Zero();
+  const Eigen::Vector3d floor_n = X_CW.linear() * Eigen::Vector3d::UnitZ();
+  double floor_error = 0.0;     // max |depth - analytic|, metres
+  double floor_relative = 0.0;  // max |depth - analytic| / depth
+  double box_error = 0.0;
+  int floor_pixels = 0;
+  int box_pixels = 0;
+  int far_floor_pixels = 0;  // beyond 4 m
+  int wrong = 0;
+  for (int v = 0; v < camera.height; ++v) {
+    for (int u = 0; u < camera.width; ++u) {
+      const Eigen::Vector3d r = camera.ray(u, v);  // z = 1
+      // The box: slab intersection in its own frame; the ray parameter is the optical depth.
+      const Eigen::Vector3d o_B = X_BC.translation();
+      const Eigen::Vector3d r_B = X_BC.linear() * r;
+      double t_in = 0.0;
+      double t_out = 1e9;
+      for (int k = 0; k < 3; ++k) {
+        const double t0 = (-0.5 * box_size[k] - o_B[k]) / r_B[k];
+        const double t1 = (0.5 * box_size[k] - o_B[k]) / r_B[k];
+        t_in = std::max(t_in, std::min(t0, t1));
+        t_out = std::min(t_out, std::max(t0, t1));
+      }
+      const double floor_t = floor_n.dot(r) < 0.0 ? floor_n.dot(floor_p0) / floor_n.dot(r) : 0.0;
+      const Eigen::Vector3d hit_W = X_WC * (floor_t * r);
+      const bool on_floor =
+          floor_t > 0.0 && std::abs(hit_W.x()) < 12.0 && std::abs(hit_W.y()) < 12.0;
+      const double depth = out.depth.at(u, v);
+      // Skip pixels within 0.2 % (about a pixel's footprint) of a box silhouette or a floor edge.
+      if (t_in < t_out * 0.998) {
+        ++box_pixels;
+        box_error = std::max(box_error, std::abs(depth - t_in));
+        wrong += out.labels.at(u, v) != label::kTarget;
+      } else if (t_in > t_out * 1.002 && on_floor && std::abs(hit_W.x()) < 11.9) {
+        ++floor_pixels;
+        far_floor_pixels += floor_t > 4.0;
+        floor_error = std::max(floor_error, std::abs(depth - floor_t));
+        floor_relative = std::max(floor_relative, std::abs(depth - floor_t) / floor_t);
+        wrong += out.labels.at(u, v) != label::kFloor;
+      } else if (!on_floor && floor_t == 0.0) {
+        wrong += depth != 0.0 || out.labels.at(u, v) != label::kBackground;  // above the horizon
+      }
+    }
+  }
+  std::printf(
+      "floor to 12 m: max error %.3g m (relative %.3g) over %d pixels, %d beyond 4 m; "
+      "box at 3.5 m: max error %.3g m over %d pixels\n",
+      floor_error, floor_relative, floor_pixels, far_floor_pixels, box_error, box_pixels);
+  EXPECT_GT(far_floor_pixels, 20000);
+  EXPECT_GT(box_pixels, 5000);
+  EXPECT_EQ(wrong, 0);
+  // 2.5e-6 of the depth is 0.01 mm at 4 m, a thousandth of the Kinect's disparity step there.
+  EXPECT_LT(floor_relative, 2.5e-6);
+  EXPECT_LT(box_error, 1e-5);
+}
+
 TEST(OsmesaRendererTest, LabelsAndOcclusionAtKnownPixels) {
   OsmesaRenderer renderer;
   const uint8_t left_label = 3;
@@ -402,6 +482,36 @@ TEST(OsmesaRendererTest, ProjectionMatrixMapsPixelCentresToFragmentCentres) {
   }
   EXPECT_NEAR((P * Eigen::Vector4d(0, 0, n, 1)).hnormalized().z(), -1.0, 1e-12);
   EXPECT_NEAR((P * Eigen::Vector4d(0, 0, f, 1)).hnormalized().z(), 1.0, 1e-12);
+}
+
+TEST(OsmesaRendererTest, ReversedZProjectionMapsNearToOneFarToZeroAndLinearises) {
+  const PinholeCamera camera = kinect_camera();
+  const double n = 0.05;
+  const double f = 30.0;
+  const Eigen::Matrix4d P = pinhole_gl_projection_reverse_z(camera, n, f);
+  const Eigen::Matrix4d conventional = pinhole_gl_projection(camera, n, f);
+  EXPECT_EQ(P.row(0), conventional.row(0));  // x, y and w as before: same pixels
+  EXPECT_EQ(P.row(1), conventional.row(1));
+  EXPECT_EQ(P.row(3), conventional.row(3));
+  EXPECT_NEAR((P * Eigen::Vector4d(0, 0, n, 1)).hnormalized().z(), 1.0, 1e-12);
+  EXPECT_NEAR((P * Eigen::Vector4d(0, 0, f, 1)).hnormalized().z(), 0.0, 1e-12);
+  // Round trip through float, as GL sees the matrix and the depth buffer stores the value.
+  const auto a = static_cast<float>(P(2, 2));
+  const auto b = static_cast<float>(P(2, 3));
+  std::vector<float> depth;
+  std::vector<double> z;
+  for (double zi = 0.06; zi < 29.0; zi *= 1.07) {
+    z.push_back(zi);
+    depth.push_back(static_cast<float>(static_cast<double>(a) + static_cast<double>(b) / zi));
+  }
+  depth.push_back(0.0f);  // cleared: nothing hit
+  linearise_reverse_z(depth.data(), depth.size(), a, b);
+  double relative = 0.0;
+  for (size_t i = 0; i < z.size(); ++i) {
+    relative = std::max(relative, std::abs(static_cast<double>(depth[i]) - z[i]) / z[i]);
+  }
+  EXPECT_LT(relative, 1e-6) << "max relative error " << relative;  // float rounding, ~2^-22
+  EXPECT_EQ(depth.back(), 0.0f);
 }
 
 TEST(OsmesaRendererTest, CameraFarFromOriginMatchesRelativeSetup) {

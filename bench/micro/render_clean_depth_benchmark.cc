@@ -1,0 +1,48 @@
+// The GL-thread half of a depth frame (Simulator::render_clean_depth: pose the scene, render it,
+// read back depth and labels) for the reference scene's Kinect, the cost that DESIGN.md's 10x
+// real-time budget is most sensitive to. Reported as CPU time of the whole process per frame
+// (MeasureProcessCPUTime), so llvmpipe's rasteriser threads count too; LP_NUM_THREADS defaults to 0
+// here (rasterise on the calling thread), set it in the environment to compare 1 or 2 threads.
+
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include "sim/scene/clean_depth.h"
+#include "sim/scene/scene_loader.h"
+#include "sim/scene/simulator.h"
+
+namespace gaitbench::sim {
+namespace {
+
+void BM_RenderCleanDepthKinectFeet(benchmark::State& state) {
+  Simulator simulator(
+      load_scene(std::string(GAITBENCH_SOURCE_DIR) + "/scenes/rollator_kinect_feet.yaml"));
+  const DepthSensorInfo& info = simulator.depth_sensors().at(0);
+  CleanDepth clean;
+  int64_t i = 0;
+  for (auto _ : state) {
+    simulator.render_clean_depth(0, i, clean);
+    benchmark::DoNotOptimize(clean.camera.depth.data());
+    benchmark::DoNotOptimize(clean.camera.labels.data());
+    i = (i + 1) % info.frame_count;
+  }
+  state.SetLabel(std::to_string(clean.camera.depth.width()) + "x" +
+                 std::to_string(clean.camera.depth.height()));
+}
+
+BENCHMARK(BM_RenderCleanDepthKinectFeet)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
+}  // namespace
+}  // namespace gaitbench::sim
+
+int main(int argc, char** argv) {
+  setenv("LP_NUM_THREADS", "0", 0);  // unless the caller chose: rasterise on the calling thread
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
