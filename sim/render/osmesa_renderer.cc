@@ -25,6 +25,7 @@
 #include "sim/core/errors.h"
 #include "sim/render/depth_linearise.h"
 #include "sim/render/gl_projection.h"
+#include "sim/render/mesh_clusters.h"
 
 namespace gaitbench::sim {
 
@@ -33,6 +34,11 @@ namespace {
 // Distinct resolutions kept alive at once; a run has a handful of sensors, so more than this means
 // the caller is sweeping sizes and the least recently used framebuffer is recycled.
 constexpr size_t kMaxTargets = 8;
+
+// Triangles per cluster for culling parts of a mesh outside the view (mesh_clusters.h): small
+// enough that a 1 m floor tile's worth of triangles can go, large enough that the per-cluster box
+// test and draw range stay cheap next to the vertex work they save.
+constexpr int kClusterTriangles = 64;
 
 constexpr const char* kVertexShader = R"glsl(#version 330 core
 layout(location = 0) in vec3 position_M;
@@ -371,11 +377,14 @@ MeshHandle OsmesaRenderer::upload(const TriangleMesh& mesh) {
   glEnableVertexAttribArray(1);
   // The I variant keeps the label an integer all the way to the R8UI attachment.
   glVertexAttribIPointer(1, 1, GL_UNSIGNED_BYTE, sizeof(uint8_t), buffer_offset(position_bytes));
+  // Triangles reordered into spatial clusters, each a contiguous index range, so that render() can
+  // skip the clusters outside the view.
+  std::vector<uint32_t> indices = mesh.indices;
+  buffers.clusters = cluster_triangles(mesh.positions, indices, kClusterTriangles);
   glGenBuffers(1, &buffers.index_buffer);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers.index_buffer);  // recorded in the VAO
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(uint32_t)),
-               mesh.indices.empty() ? nullptr : mesh.indices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)),
+               indices.empty() ? nullptr : indices.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   buffers.index_count = static_cast<int>(mesh.indices.size());
@@ -400,7 +409,9 @@ MeshHandle OsmesaRenderer::upload(const TriangleMesh& mesh) {
     throw RuntimeFailure(std::string("OsmesaRenderer: ") + gl_error_name(error) +
                          " while uploading a mesh of " + std::to_string(n) + " vertices");
   }
-  meshes_.push_back(buffers);
+  draw_counts_.reserve(std::max(draw_counts_.capacity(), buffers.clusters.size()));
+  draw_offsets_.reserve(std::max(draw_offsets_.capacity(), buffers.clusters.size()));
+  meshes_.push_back(std::move(buffers));
   return static_cast<MeshHandle>(meshes_.size() - 1);
 }
 
@@ -530,11 +541,29 @@ void OsmesaRenderer::render(const RenderCamera& camera, std::span<const DrawItem
                         .far_m = camera.far_m};
   MeshHandle bound = -1;
   bool culling = false;
+  triangles_drawn_ = 0;
   for (const DrawItem& item : items) {
     const MeshBuffers& mesh = meshes_[static_cast<size_t>(item.mesh)];
     if (mesh.index_count == 0) continue;
     const Pose X_CM = X_CW * item.X_WM;
     if (options_.cull_outside_view && outside_view(X_CM, mesh, view)) continue;
+    // The index ranges to draw: the clusters not wholly outside the view, neighbours merged.
+    draw_counts_.clear();
+    draw_offsets_.clear();
+    if (options_.cull_outside_view && mesh.clusters.size() > 1) {
+      uint32_t end = 0;
+      for (const MeshCluster& cluster : mesh.clusters) {
+        if (outside_view(X_CM, cluster, view)) continue;
+        if (!draw_counts_.empty() && cluster.first_index == end) {
+          draw_counts_.back() += static_cast<GLsizei>(cluster.index_count);
+        } else {
+          draw_counts_.push_back(static_cast<GLsizei>(cluster.index_count));
+          draw_offsets_.push_back(buffer_offset(cluster.first_index * sizeof(uint32_t)));
+        }
+        end = cluster.first_index + cluster.index_count;
+      }
+      if (draw_counts_.empty()) continue;
+    }
     bool cull = false;
     if (options_.cull_closed_meshes && mesh.closed && X_CM.linear().determinant() > 0.0) {
       const Eigen::Vector3d p_MC = X_CM.inverse(Eigen::Isometry).translation();  // camera in M
@@ -555,7 +584,17 @@ void OsmesaRenderer::render(const RenderCamera& camera, std::span<const DrawItem
       glBindVertexArray(mesh.vao);
       bound = item.mesh;
     }
-    glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+    if (draw_counts_.empty()) {
+      triangles_drawn_ += static_cast<size_t>(mesh.index_count) / 3;
+      glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+    } else if (draw_counts_.size() == 1) {
+      triangles_drawn_ += static_cast<size_t>(draw_counts_[0]) / 3;
+      glDrawElements(GL_TRIANGLES, draw_counts_[0], GL_UNSIGNED_INT, draw_offsets_[0]);
+    } else {
+      for (const int count : draw_counts_) triangles_drawn_ += static_cast<size_t>(count) / 3;
+      glMultiDrawElements(GL_TRIANGLES, draw_counts_.data(), GL_UNSIGNED_INT, draw_offsets_.data(),
+                          static_cast<GLsizei>(draw_counts_.size()));
+    }
   }
   if (culling) glDisable(GL_CULL_FACE);
   glBindVertexArray(0);

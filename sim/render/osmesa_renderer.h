@@ -29,6 +29,7 @@
 #include <thread>
 #include <vector>
 
+#include "sim/render/mesh_clusters.h"
 #include "sim/render/renderer.h"
 
 struct osmesa_context;  // OSMesaContext, kept out of this header so users need no GL headers
@@ -39,9 +40,10 @@ struct OsmesaRendererOptions {
   // Cull back faces of closed meshes when the camera is outside them (see above): the same images,
   // about 40 % faster on a body scene. Off draws everything two-sided.
   bool cull_closed_meshes = true;
-  // Skip items whose bounding box lies wholly outside the view frustum (the same images: GL would
+  // Skip items whose bounding box lies wholly outside the view frustum, and within the others the
+  // clusters of about 64 triangles (mesh_clusters.h) whose box does (the same images: GL would
   // clip every triangle of them; it saves their vertex work, e.g. the upper body seen by a Kinect
-  // looking at the feet). Off draws every item.
+  // looking at the feet, or the floor behind it). Off draws every item whole.
   bool cull_outside_view = true;
 };
 
@@ -67,6 +69,9 @@ class OsmesaRenderer final : public Renderer {
   // Whether upload() found the mesh closed and consistently wound (so it may be culled). Throws
   // InputError for an unknown handle.
   bool is_closed(MeshHandle mesh) const;
+  // Triangles handed to GL by the last render() (after skipping what lies outside the view), for
+  // tests and benchmarks.
+  size_t triangles_drawn() const { return triangles_drawn_; }
 
  private:
   struct MeshBuffers {
@@ -77,6 +82,7 @@ class OsmesaRenderer final : public Renderer {
     bool closed = false;  // every edge shared by exactly two triangles, wound oppositely
     Eigen::Vector3d box_min = Eigen::Vector3d::Zero();  // bounding box in the mesh frame
     Eigen::Vector3d box_max = Eigen::Vector3d::Zero();
+    std::vector<MeshCluster> clusters;  // contiguous index ranges, spatially compact
   };
   // One framebuffer per resolution seen, so sensors of different sizes can share the renderer
   // without re-creating attachments every frame.
@@ -106,7 +112,11 @@ class OsmesaRenderer final : public Renderer {
   int max_size_ = 0;  // GL_MAX_RENDERBUFFER_SIZE
   std::vector<MeshBuffers> meshes_;
   std::vector<Target> targets_;
+  // Per-item draw ranges (visible clusters), reused every frame: sized by upload().
+  std::vector<int> draw_counts_;
+  std::vector<const void*> draw_offsets_;
   uint64_t frame_ = 0;
+  size_t triangles_drawn_ = 0;
   std::string gl_version_;
   std::string gl_renderer_;
 };
