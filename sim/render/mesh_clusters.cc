@@ -42,7 +42,8 @@ struct Split {
 }  // namespace
 
 std::vector<MeshCluster> cluster_triangles(const std::vector<Eigen::Vector3f>& positions,
-                                           std::vector<uint32_t>& indices, int max_triangles) {
+                                           std::vector<uint32_t>& indices, int max_triangles,
+                                           const std::vector<uint32_t>& group_of_triangle) {
   const size_t triangles = indices.size() / 3;
   std::vector<MeshCluster> clusters;
   if (triangles == 0) return clusters;
@@ -54,8 +55,17 @@ std::vector<MeshCluster> cluster_triangles(const std::vector<Eigen::Vector3f>& p
                    3.0f;
     order[t] = static_cast<uint32_t>(t);
   }
+  auto group = [&](uint32_t t) { return group_of_triangle.empty() ? 0u : group_of_triangle[t]; };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](uint32_t a, uint32_t b) { return group(a) < group(b); });
   std::vector<std::pair<size_t, size_t>> parts;
-  Split{centroids, static_cast<size_t>(std::max(max_triangles, 1)), parts}(order, 0, triangles);
+  const Split split{centroids, static_cast<size_t>(std::max(max_triangles, 1)), parts};
+  for (size_t begin = 0; begin < triangles;) {
+    size_t end = begin + 1;
+    while (end < triangles && group(order[end]) == group(order[begin])) ++end;
+    split(order, begin, end);
+    begin = end;
+  }
   for (auto& [begin, end] : parts) {
     std::sort(order.begin() + static_cast<std::ptrdiff_t>(begin),
               order.begin() + static_cast<std::ptrdiff_t>(end));
@@ -67,6 +77,7 @@ std::vector<MeshCluster> cluster_triangles(const std::vector<Eigen::Vector3f>& p
   for (const auto& [begin, end] : parts) {
     MeshCluster cluster;
     cluster.first_index = static_cast<uint32_t>(reordered.size());
+    cluster.group = group(order[begin]);
     Eigen::Vector3f lo = positions[indices[3 * order[begin]]];
     Eigen::Vector3f hi = lo;
     for (size_t i = begin; i < end; ++i) {

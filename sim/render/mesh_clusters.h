@@ -11,8 +11,9 @@
 namespace gaitbench::sim {
 
 struct MeshCluster {
-  uint32_t first_index = 0;                           // into the reordered index array
-  uint32_t index_count = 0;                           // three per triangle
+  uint32_t first_index = 0;  // into the reordered index array
+  uint32_t index_count = 0;  // three per triangle
+  uint32_t group = 0;        // the group of all its triangles (see cluster_triangles)
   Eigen::Vector3d box_min = Eigen::Vector3d::Zero();  // bounding box of its vertices, mesh frame
   Eigen::Vector3d box_max = Eigen::Vector3d::Zero();
 };
@@ -21,8 +22,11 @@ struct MeshCluster {
 // along the longest axis until each part has at most `max_triangles`, and reorders `indices` so
 // that every cluster is one contiguous range. Within a cluster the triangles keep their original
 // order, and the clusters follow the order of their first triangle, so a mesh small enough for
-// one cluster is left exactly as it was. Deterministic. Requires max_triangles >= 1.
+// one cluster is left exactly as it was. A cluster never mixes the groups of `group_of_triangle`
+// (one entry per triangle; empty: all in group 0), e.g. a mesh's connected components.
+// Deterministic. Requires max_triangles >= 1.
 std::vector<MeshCluster> cluster_triangles(const std::vector<Eigen::Vector3f>& positions,
-                                           std::vector<uint32_t>& indices, int max_triangles);
+                                           std::vector<uint32_t>& indices, int max_triangles,
+                                           const std::vector<uint32_t>& group_of_triangle = {});
 
 }  // namespace gaitbench::sim

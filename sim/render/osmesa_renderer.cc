@@ -26,6 +26,7 @@
 #include "sim/render/depth_linearise.h"
 #include "sim/render/gl_projection.h"
 #include "sim/render/mesh_clusters.h"
+#include "sim/render/mesh_components.h"
 
 namespace gaitbench::sim {
 
@@ -379,8 +380,11 @@ MeshHandle OsmesaRenderer::upload(const TriangleMesh& mesh) {
   glVertexAttribIPointer(1, 1, GL_UNSIGNED_BYTE, sizeof(uint8_t), buffer_offset(position_bytes));
   // Triangles reordered into spatial clusters, each a contiguous index range, so that render() can
   // skip the clusters outside the view.
+  MeshComponents parts = find_components(mesh);
+  buffers.components = std::move(parts.components);
   std::vector<uint32_t> indices = mesh.indices;
-  buffers.clusters = cluster_triangles(mesh.positions, indices, kClusterTriangles);
+  buffers.clusters =
+      cluster_triangles(mesh.positions, indices, kClusterTriangles, parts.of_triangle);
   glGenBuffers(1, &buffers.index_buffer);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers.index_buffer);  // recorded in the VAO
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)),
@@ -409,8 +413,13 @@ MeshHandle OsmesaRenderer::upload(const TriangleMesh& mesh) {
     throw RuntimeFailure(std::string("OsmesaRenderer: ") + gl_error_name(error) +
                          " while uploading a mesh of " + std::to_string(n) + " vertices");
   }
-  draw_counts_.reserve(std::max(draw_counts_.capacity(), buffers.clusters.size()));
-  draw_offsets_.reserve(std::max(draw_offsets_.capacity(), buffers.clusters.size()));
+  for (DrawRanges& r : ranges_) {
+    r.counts.reserve(std::max(r.counts.capacity(), buffers.clusters.size()));
+    r.offsets.reserve(std::max(r.offsets.capacity(), buffers.clusters.size()));
+  }
+  if (component_cull_.size() < buffers.components.size()) {
+    component_cull_.resize(buffers.components.size());
+  }
   meshes_.push_back(std::move(buffers));
   return static_cast<MeshHandle>(meshes_.size() - 1);
 }
@@ -420,6 +429,18 @@ bool OsmesaRenderer::is_closed(MeshHandle mesh) const {
     throw InputError("OsmesaRenderer::is_closed: unknown mesh handle " + std::to_string(mesh));
   }
   return meshes_[static_cast<size_t>(mesh)].closed;
+}
+
+size_t OsmesaRenderer::part_count(MeshHandle mesh) const {
+  is_closed(mesh);  // checks the handle
+  return meshes_[static_cast<size_t>(mesh)].components.size();
+}
+
+size_t OsmesaRenderer::closed_part_count(MeshHandle mesh) const {
+  is_closed(mesh);
+  const auto& parts = meshes_[static_cast<size_t>(mesh)].components;
+  return static_cast<size_t>(
+      std::count_if(parts.begin(), parts.end(), [](const MeshComponent& c) { return c.closed; }));
 }
 
 void OsmesaRenderer::destroy_target(Target& target) {
@@ -542,58 +563,69 @@ void OsmesaRenderer::render(const RenderCamera& camera, std::span<const DrawItem
   MeshHandle bound = -1;
   bool culling = false;
   triangles_drawn_ = 0;
+  triangles_drawn_culled_ = 0;
   for (const DrawItem& item : items) {
     const MeshBuffers& mesh = meshes_[static_cast<size_t>(item.mesh)];
     if (mesh.index_count == 0) continue;
     const Pose X_CM = X_CW * item.X_WM;
     if (options_.cull_outside_view && outside_view(X_CM, mesh, view)) continue;
-    // The index ranges to draw: the clusters not wholly outside the view, neighbours merged.
-    draw_counts_.clear();
-    draw_offsets_.clear();
-    if (options_.cull_outside_view && mesh.clusters.size() > 1) {
-      uint32_t end = 0;
-      for (const MeshCluster& cluster : mesh.clusters) {
-        if (outside_view(X_CM, cluster, view)) continue;
-        if (!draw_counts_.empty() && cluster.first_index == end) {
-          draw_counts_.back() += static_cast<GLsizei>(cluster.index_count);
-        } else {
-          draw_counts_.push_back(static_cast<GLsizei>(cluster.index_count));
-          draw_offsets_.push_back(buffer_offset(cluster.first_index * sizeof(uint32_t)));
-        }
-        end = cluster.first_index + cluster.index_count;
-      }
-      if (draw_counts_.empty()) continue;
+    // Back faces: culled part by part (mesh_components.h), for the closed parts whose box, grown
+    // by the near-plane rectangle's reach, excludes the camera; never for a mirroring transform.
+    const bool may_cull = options_.cull_closed_meshes && X_CM.linear().determinant() > 0.0;
+    const Eigen::Vector3d p_MC = X_CM.inverse(Eigen::Isometry).translation();  // camera in M
+    for (size_t c = 0; c < mesh.components.size(); ++c) {
+      const MeshComponent& part = mesh.components[c];
+      component_cull_[c] = may_cull && part.closed &&
+                           ((p_MC.array() < part.box_min.array() - near_reach).any() ||
+                            (p_MC.array() > part.box_max.array() + near_reach).any());
     }
-    bool cull = false;
-    if (options_.cull_closed_meshes && mesh.closed && X_CM.linear().determinant() > 0.0) {
-      const Eigen::Vector3d p_MC = X_CM.inverse(Eigen::Isometry).translation();  // camera in M
-      cull = (p_MC.array() < mesh.box_min.array() - near_reach).any() ||
-             (p_MC.array() > mesh.box_max.array() + near_reach).any();
+    // The index ranges to draw, two-sided and culled: the clusters not wholly outside the view,
+    // neighbours merged.
+    for (DrawRanges& r : ranges_) {
+      r.counts.clear();
+      r.offsets.clear();
+      r.end = UINT32_MAX;
     }
-    if (cull != culling) {
-      if (cull) {
-        glEnable(GL_CULL_FACE);
+    const bool skip_clusters = options_.cull_outside_view && mesh.clusters.size() > 1;
+    for (const MeshCluster& cluster : mesh.clusters) {
+      if (skip_clusters && outside_view(X_CM, cluster, view)) continue;
+      DrawRanges& r = ranges_[component_cull_[cluster.group] ? 1 : 0];
+      if (cluster.first_index == r.end) {
+        r.counts.back() += static_cast<GLsizei>(cluster.index_count);
       } else {
-        glDisable(GL_CULL_FACE);
+        r.counts.push_back(static_cast<GLsizei>(cluster.index_count));
+        r.offsets.push_back(buffer_offset(cluster.first_index * sizeof(uint32_t)));
       }
-      culling = cull;
+      r.end = cluster.first_index + cluster.index_count;
     }
+    if (ranges_[0].counts.empty() && ranges_[1].counts.empty()) continue;
     const Eigen::Matrix4f model_view = X_CM.matrix().cast<float>();
     glUniformMatrix4fv(model_view_location_, 1, GL_FALSE, model_view.data());
     if (item.mesh != bound) {
       glBindVertexArray(mesh.vao);
       bound = item.mesh;
     }
-    if (draw_counts_.empty()) {
-      triangles_drawn_ += static_cast<size_t>(mesh.index_count) / 3;
-      glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
-    } else if (draw_counts_.size() == 1) {
-      triangles_drawn_ += static_cast<size_t>(draw_counts_[0]) / 3;
-      glDrawElements(GL_TRIANGLES, draw_counts_[0], GL_UNSIGNED_INT, draw_offsets_[0]);
-    } else {
-      for (const int count : draw_counts_) triangles_drawn_ += static_cast<size_t>(count) / 3;
-      glMultiDrawElements(GL_TRIANGLES, draw_counts_.data(), GL_UNSIGNED_INT, draw_offsets_.data(),
-                          static_cast<GLsizei>(draw_counts_.size()));
+    for (int cull = 0; cull < 2; ++cull) {
+      const DrawRanges& r = ranges_[cull];
+      if (r.counts.empty()) continue;
+      if ((cull == 1) != culling) {
+        if (cull == 1) {
+          glEnable(GL_CULL_FACE);
+        } else {
+          glDisable(GL_CULL_FACE);
+        }
+        culling = cull == 1;
+      }
+      for (const int count : r.counts) {
+        triangles_drawn_ += static_cast<size_t>(count) / 3;
+        if (cull == 1) triangles_drawn_culled_ += static_cast<size_t>(count) / 3;
+      }
+      if (r.counts.size() == 1) {
+        glDrawElements(GL_TRIANGLES, r.counts[0], GL_UNSIGNED_INT, r.offsets[0]);
+      } else {
+        glMultiDrawElements(GL_TRIANGLES, r.counts.data(), GL_UNSIGNED_INT, r.offsets.data(),
+                            static_cast<GLsizei>(r.counts.size()));
+      }
     }
   }
   if (culling) glDisable(GL_CULL_FACE);

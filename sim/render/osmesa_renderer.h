@@ -18,9 +18,12 @@
 // nothing is allocated per frame once a resolution has been seen.
 //
 // llvmpipe's cost here is mostly per triangle (setup and binning), so back faces are culled where
-// that cannot change the image: for meshes found closed and consistently wound at upload, and only
-// while the camera, with its near-plane rectangle, is outside the mesh's bounding box (then the
-// first surface along every ray is a front face). Open meshes are always drawn two-sided.
+// that cannot change the image: part by part (the mesh's connected components, mesh_components.h),
+// for the parts found closed and consistently wound at upload, and only while the camera, with its
+// near-plane rectangle, is outside the part's bounding box (then the first surface of that part
+// along every ray is a front face). Open parts are always drawn two-sided. Per part rather than per
+// mesh matters for the rollator: one mesh of closed tubes with the camera mounted on it, where
+// culling the tubes away from the camera took a quarter of the reference Kinect render.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -30,6 +33,7 @@
 #include <vector>
 
 #include "sim/render/mesh_clusters.h"
+#include "sim/render/mesh_components.h"
 #include "sim/render/renderer.h"
 
 struct osmesa_context;  // OSMesaContext, kept out of this header so users need no GL headers
@@ -37,8 +41,8 @@ struct osmesa_context;  // OSMesaContext, kept out of this header so users need 
 namespace gaitbench::sim {
 
 struct OsmesaRendererOptions {
-  // Cull back faces of closed meshes when the camera is outside them (see above): the same images,
-  // about 40 % faster on a body scene. Off draws everything two-sided.
+  // Cull back faces of the closed parts of meshes when the camera is outside them (see above): the
+  // same images, about 40 % faster on a body scene. Off draws everything two-sided.
   bool cull_closed_meshes = true;
   // Skip items whose bounding box lies wholly outside the view frustum, and within the others the
   // clusters of about 64 triangles (mesh_clusters.h) whose box does (the same images: GL would
@@ -66,12 +70,18 @@ class OsmesaRenderer final : public Renderer {
   // GL_VERSION and GL_RENDERER of the context, for logs and reports.
   const std::string& gl_version() const { return gl_version_; }
   const std::string& gl_renderer() const { return gl_renderer_; }
-  // Whether upload() found the mesh closed and consistently wound (so it may be culled). Throws
-  // InputError for an unknown handle.
+  // Whether upload() found the whole mesh closed and consistently wound. Throws InputError for an
+  // unknown handle.
   bool is_closed(MeshHandle mesh) const;
+  // How many connected parts upload() found in the mesh, and how many of them are closed (those
+  // may be culled). Throws InputError for an unknown handle.
+  size_t part_count(MeshHandle mesh) const;
+  size_t closed_part_count(MeshHandle mesh) const;
   // Triangles handed to GL by the last render() (after skipping what lies outside the view), for
   // tests and benchmarks.
   size_t triangles_drawn() const { return triangles_drawn_; }
+  // Of those, the ones drawn with back faces culled.
+  size_t triangles_drawn_culled() const { return triangles_drawn_culled_; }
 
  private:
   struct MeshBuffers {
@@ -82,7 +92,9 @@ class OsmesaRenderer final : public Renderer {
     bool closed = false;  // every edge shared by exactly two triangles, wound oppositely
     Eigen::Vector3d box_min = Eigen::Vector3d::Zero();  // bounding box in the mesh frame
     Eigen::Vector3d box_max = Eigen::Vector3d::Zero();
-    std::vector<MeshCluster> clusters;  // contiguous index ranges, spatially compact
+    std::vector<MeshComponent> components;  // connected parts, each closed or not
+    // Contiguous index ranges, spatially compact, each within one component (its `group`).
+    std::vector<MeshCluster> clusters;
   };
   // One framebuffer per resolution seen, so sensors of different sizes can share the renderer
   // without re-creating attachments every frame.
@@ -112,11 +124,18 @@ class OsmesaRenderer final : public Renderer {
   int max_size_ = 0;  // GL_MAX_RENDERBUFFER_SIZE
   std::vector<MeshBuffers> meshes_;
   std::vector<Target> targets_;
-  // Per-item draw ranges (visible clusters), reused every frame: sized by upload().
-  std::vector<int> draw_counts_;
-  std::vector<const void*> draw_offsets_;
+  // Per-item draw ranges (visible clusters), two-sided [0] and culled [1], and the cull decision
+  // of each component: reused every frame, sized by upload().
+  struct DrawRanges {
+    std::vector<int> counts;
+    std::vector<const void*> offsets;
+    uint32_t end = 0;  // one past the last range's last index
+  };
+  DrawRanges ranges_[2];
+  std::vector<uint8_t> component_cull_;
   uint64_t frame_ = 0;
   size_t triangles_drawn_ = 0;
+  size_t triangles_drawn_culled_ = 0;
   std::string gl_version_;
   std::string gl_renderer_;
 };
