@@ -256,7 +256,7 @@ OsmesaRenderer::OsmesaRenderer(const OsmesaRendererOptions& options) : options_(
     clip_control(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_GREATER);
-    // Culling is enabled per item, for closed meshes only (see render()). The projection maps
+    // Culling is enabled per draw, for closed parts only (see render()). The projection maps
     // optical y to window y unflipped, which mirrors the image: triangles that wind
     // counter-clockwise seen from outside arrive clockwise in window coordinates.
     glDisable(GL_CULL_FACE);
