@@ -3,6 +3,11 @@
 // real-time budget is most sensitive to. Reported as CPU time of the whole process per frame
 // (MeasureProcessCPUTime), so llvmpipe's rasteriser threads count too; LP_NUM_THREADS defaults to 0
 // here (rasterise on the calling thread), set it in the environment to compare 1 or 2 threads.
+//
+// Measured on the shared 2-core machine (best of 3, LP_NUM_THREADS=0): 3.3 ms a frame with the
+// R32F depth attachment, whole-mesh culling and whole-item skipping; 2.3 ms with the reversed-z
+// depth buffer, cluster skipping and per-part culling (callgrind: 38.3M -> 24.7M instructions).
+// LP_NUM_THREADS 1 or 2 cost the same CPU or up to 15 % more (cross-thread hand-offs).
 
 #include <benchmark/benchmark.h>
 
