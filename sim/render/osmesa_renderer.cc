@@ -23,7 +23,10 @@
 #include <unordered_map>
 
 #include "sim/core/errors.h"
+#include "sim/render/depth_linearise.h"
 #include "sim/render/gl_projection.h"
+#include "sim/render/mesh_clusters.h"
+#include "sim/render/mesh_components.h"
 
 namespace gaitbench::sim {
 
@@ -33,28 +36,27 @@ namespace {
 // the caller is sweeping sizes and the least recently used framebuffer is recycled.
 constexpr size_t kMaxTargets = 8;
 
+// Triangles per cluster for culling parts of a mesh outside the view (mesh_clusters.h): small
+// enough that a 1 m floor tile's worth of triangles can go, large enough that the per-cluster box
+// test and draw range stay cheap next to the vertex work they save.
+constexpr int kClusterTriangles = 64;
+
 constexpr const char* kVertexShader = R"glsl(#version 330 core
 layout(location = 0) in vec3 position_M;
 layout(location = 1) in uint label_in;
 uniform mat4 model_view;   // X_CM, composed in double on the CPU: camera-relative, small numbers
-uniform mat4 projection;   // pinhole intrinsics, see gl_projection.h
-out float z_C;             // optical depth, interpolated perspective-correctly (it is affine in 3D)
+uniform mat4 projection;   // pinhole intrinsics, reversed z (see gl_projection.h)
 flat out uint label_v;     // every vertex of a triangle carries the same label
 void main() {
-  vec4 p_C = model_view * vec4(position_M, 1.0);
-  z_C = p_C.z;
   label_v = label_in;
-  gl_Position = projection * p_C;
+  gl_Position = projection * (model_view * vec4(position_M, 1.0));
 }
 )glsl";
 
 constexpr const char* kFragmentShader = R"glsl(#version 330 core
-in float z_C;
 flat in uint label_v;
-layout(location = 0) out float depth_out;  // R32F attachment: metres along the optical axis
-layout(location = 1) out uint label_out;   // R8UI attachment
+layout(location = 0) out uint label_out;  // R8UI attachment; depth comes from the depth buffer
 void main() {
-  depth_out = z_C;
   label_out = label_v;
 }
 )glsl";
@@ -86,6 +88,16 @@ void check_gl(const char* where) {
   std::snprintf(code, sizeof(code), "0x%04x", first);
   throw RuntimeFailure(std::string("OsmesaRenderer: ") + gl_error_name(first) + " (" + code +
                        ") in " + where);
+}
+
+bool has_extension(const char* name) {
+  GLint count = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count; ++i) {
+    const GLubyte* e = glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i));
+    if (e != nullptr && std::string(reinterpret_cast<const char*>(e)) == name) return true;
+  }
+  return false;
 }
 
 std::string gl_string(GLenum name) {
@@ -227,11 +239,24 @@ OsmesaRenderer::OsmesaRenderer(const OsmesaRendererOptions& options) : options_(
                            ", need 3.3 core or later");
     }
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size_);
+    if (!has_extension("GL_ARB_clip_control") && (major < 4 || (major == 4 && minor < 5))) {
+      throw RuntimeFailure("OsmesaRenderer: OpenGL " + gl_version_ +
+                           " lacks glClipControl (GL 4.5 or ARB_clip_control), needed for the "
+                           "reversed-z depth buffer the depth image is read from");
+    }
     create_program();
-    // Fixed state, set once: the context belongs to this renderer alone.
+    // Fixed state, set once: the context belongs to this renderer alone. Reversed z in a float
+    // depth buffer (gl_projection.h): window depth is z_clip / w_clip, 1 at near, 0 at far.
+    // libOSMesa does not export this GL 4.5 entry point: fetch it.
+    const auto clip_control =
+        reinterpret_cast<PFNGLCLIPCONTROLPROC>(OSMesaGetProcAddress("glClipControl"));
+    if (clip_control == nullptr) {
+      throw RuntimeFailure("OsmesaRenderer: OSMesaGetProcAddress found no glClipControl");
+    }
+    clip_control(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    // Culling is enabled per item, for closed meshes only (see render()). The projection maps
+    glDepthFunc(GL_GREATER);
+    // Culling is enabled per draw, for closed parts only (see render()). The projection maps
     // optical y to window y unflipped, which mirrors the image: triangles that wind
     // counter-clockwise seen from outside arrive clockwise in window coordinates.
     glDisable(GL_CULL_FACE);
@@ -353,11 +378,17 @@ MeshHandle OsmesaRenderer::upload(const TriangleMesh& mesh) {
   glEnableVertexAttribArray(1);
   // The I variant keeps the label an integer all the way to the R8UI attachment.
   glVertexAttribIPointer(1, 1, GL_UNSIGNED_BYTE, sizeof(uint8_t), buffer_offset(position_bytes));
+  // Triangles reordered into spatial clusters, each a contiguous index range, so that render() can
+  // skip the clusters outside the view.
+  MeshComponents parts = find_components(mesh);
+  buffers.components = std::move(parts.components);
+  std::vector<uint32_t> indices = mesh.indices;
+  buffers.clusters =
+      cluster_triangles(mesh.positions, indices, kClusterTriangles, parts.of_triangle);
   glGenBuffers(1, &buffers.index_buffer);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers.index_buffer);  // recorded in the VAO
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(uint32_t)),
-               mesh.indices.empty() ? nullptr : mesh.indices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)),
+               indices.empty() ? nullptr : indices.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   buffers.index_count = static_cast<int>(mesh.indices.size());
@@ -382,7 +413,14 @@ MeshHandle OsmesaRenderer::upload(const TriangleMesh& mesh) {
     throw RuntimeFailure(std::string("OsmesaRenderer: ") + gl_error_name(error) +
                          " while uploading a mesh of " + std::to_string(n) + " vertices");
   }
-  meshes_.push_back(buffers);
+  for (DrawRanges& r : ranges_) {
+    r.counts.reserve(std::max(r.counts.capacity(), buffers.clusters.size()));
+    r.offsets.reserve(std::max(r.offsets.capacity(), buffers.clusters.size()));
+  }
+  if (component_cull_.size() < buffers.components.size()) {
+    component_cull_.resize(buffers.components.size());
+  }
+  meshes_.push_back(std::move(buffers));
   return static_cast<MeshHandle>(meshes_.size() - 1);
 }
 
@@ -393,10 +431,22 @@ bool OsmesaRenderer::is_closed(MeshHandle mesh) const {
   return meshes_[static_cast<size_t>(mesh)].closed;
 }
 
+size_t OsmesaRenderer::part_count(MeshHandle mesh) const {
+  is_closed(mesh);  // checks the handle
+  return meshes_[static_cast<size_t>(mesh)].components.size();
+}
+
+size_t OsmesaRenderer::closed_part_count(MeshHandle mesh) const {
+  is_closed(mesh);
+  const auto& parts = meshes_[static_cast<size_t>(mesh)].components;
+  return static_cast<size_t>(
+      std::count_if(parts.begin(), parts.end(), [](const MeshComponent& c) { return c.closed; }));
+}
+
 void OsmesaRenderer::destroy_target(Target& target) {
   glDeleteFramebuffers(1, &target.framebuffer);
-  const GLuint renderbuffers[] = {target.depth_colour, target.label, target.depth_test};
-  glDeleteRenderbuffers(3, renderbuffers);
+  const GLuint renderbuffers[] = {target.label, target.depth};
+  glDeleteRenderbuffers(2, renderbuffers);
   target = Target{};
 }
 
@@ -425,21 +475,21 @@ OsmesaRenderer::Target& OsmesaRenderer::target_for(int width, int height) {
   target.last_used = frame_;
   glGenFramebuffers(1, &target.framebuffer);
   glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-  GLuint renderbuffers[3] = {0, 0, 0};
-  glGenRenderbuffers(3, renderbuffers);
-  target.depth_colour = renderbuffers[0];
-  target.label = renderbuffers[1];
-  target.depth_test = renderbuffers[2];
-  const GLenum formats[3] = {GL_R32F, GL_R8UI, GL_DEPTH_COMPONENT32F};
-  const GLenum attachments[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_DEPTH_ATTACHMENT};
-  for (int i = 0; i < 3; ++i) {
+  GLuint renderbuffers[2] = {0, 0};
+  glGenRenderbuffers(2, renderbuffers);
+  target.label = renderbuffers[0];
+  target.depth = renderbuffers[1];
+  const GLenum formats[2] = {GL_R8UI, GL_DEPTH_COMPONENT32F};
+  const GLenum attachments[2] = {GL_COLOR_ATTACHMENT0, GL_DEPTH_ATTACHMENT};
+  for (int i = 0; i < 2; ++i) {
     glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers[i]);
     glRenderbufferStorage(GL_RENDERBUFFER, formats[i], width, height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachments[i], GL_RENDERBUFFER, renderbuffers[i]);
   }
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
-  const GLenum draw_buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  glDrawBuffers(2, draw_buffers);  // framebuffer state: set once per target
+  const GLenum draw_buffer = GL_COLOR_ATTACHMENT0;
+  glDrawBuffers(1, &draw_buffer);  // framebuffer state: set once per target
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   const GLenum error = glGetError();
   if (status != GL_FRAMEBUFFER_COMPLETE || error != GL_NO_ERROR) {
@@ -487,15 +537,13 @@ void OsmesaRenderer::render(const RenderCamera& camera, std::span<const DrawItem
 
   glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
   glViewport(0, 0, width, height);
-  const GLfloat zero_depth[4] = {0.0f, 0.0f, 0.0f, 0.0f};  // 0 m = nothing hit
-  const GLuint zero_label[4] = {0, 0, 0, 0};               // label::kBackground
-  const GLfloat far_plane = 1.0f;
-  glClearBufferfv(GL_COLOR, 0, zero_depth);
-  glClearBufferuiv(GL_COLOR, 1, zero_label);
+  const GLuint zero_label[4] = {0, 0, 0, 0};  // label::kBackground
+  const GLfloat far_plane = 0.0f;             // reversed z; read back as 0 m = nothing hit
+  glClearBufferuiv(GL_COLOR, 0, zero_label);
   glClearBufferfv(GL_DEPTH, 0, &far_plane);
 
   const Eigen::Matrix4f projection =
-      pinhole_gl_projection(camera.intrinsics, camera.near_m, camera.far_m).cast<float>();
+      pinhole_gl_projection_reverse_z(camera.intrinsics, camera.near_m, camera.far_m).cast<float>();
   glUniformMatrix4fv(projection_location_, 1, GL_FALSE, projection.data());  // column-major
   // Composed in double, then rounded once: the matrix GL sees is relative to the camera, so a
   // scene 1 km from the world origin is drawn as precisely as one at the origin.
@@ -514,42 +562,81 @@ void OsmesaRenderer::render(const RenderCamera& camera, std::span<const DrawItem
                         .far_m = camera.far_m};
   MeshHandle bound = -1;
   bool culling = false;
+  triangles_drawn_ = 0;
+  triangles_drawn_culled_ = 0;
   for (const DrawItem& item : items) {
     const MeshBuffers& mesh = meshes_[static_cast<size_t>(item.mesh)];
     if (mesh.index_count == 0) continue;
     const Pose X_CM = X_CW * item.X_WM;
     if (options_.cull_outside_view && outside_view(X_CM, mesh, view)) continue;
-    bool cull = false;
-    if (options_.cull_closed_meshes && mesh.closed && X_CM.linear().determinant() > 0.0) {
-      const Eigen::Vector3d p_MC = X_CM.inverse(Eigen::Isometry).translation();  // camera in M
-      cull = (p_MC.array() < mesh.box_min.array() - near_reach).any() ||
-             (p_MC.array() > mesh.box_max.array() + near_reach).any();
+    // Back faces: culled part by part (mesh_components.h), for the closed parts whose box, grown
+    // by the near-plane rectangle's reach, excludes the camera; never for a mirroring transform.
+    const bool may_cull = options_.cull_closed_meshes && X_CM.linear().determinant() > 0.0;
+    const Eigen::Vector3d p_MC = X_CM.inverse(Eigen::Isometry).translation();  // camera in M
+    for (size_t c = 0; c < mesh.components.size(); ++c) {
+      const MeshComponent& part = mesh.components[c];
+      component_cull_[c] = may_cull && part.closed &&
+                           ((p_MC.array() < part.box_min.array() - near_reach).any() ||
+                            (p_MC.array() > part.box_max.array() + near_reach).any());
     }
-    if (cull != culling) {
-      if (cull) {
-        glEnable(GL_CULL_FACE);
+    // The index ranges to draw, two-sided and culled: the clusters not wholly outside the view,
+    // neighbours merged.
+    for (DrawRanges& r : ranges_) {
+      r.counts.clear();
+      r.offsets.clear();
+      r.end = UINT32_MAX;
+    }
+    const bool skip_clusters = options_.cull_outside_view && mesh.clusters.size() > 1;
+    for (const MeshCluster& cluster : mesh.clusters) {
+      if (skip_clusters && outside_view(X_CM, cluster, view)) continue;
+      DrawRanges& r = ranges_[component_cull_[cluster.group] ? 1 : 0];
+      if (cluster.first_index == r.end) {
+        r.counts.back() += static_cast<GLsizei>(cluster.index_count);
       } else {
-        glDisable(GL_CULL_FACE);
+        r.counts.push_back(static_cast<GLsizei>(cluster.index_count));
+        r.offsets.push_back(buffer_offset(cluster.first_index * sizeof(uint32_t)));
       }
-      culling = cull;
+      r.end = cluster.first_index + cluster.index_count;
     }
+    if (ranges_[0].counts.empty() && ranges_[1].counts.empty()) continue;
     const Eigen::Matrix4f model_view = X_CM.matrix().cast<float>();
     glUniformMatrix4fv(model_view_location_, 1, GL_FALSE, model_view.data());
     if (item.mesh != bound) {
       glBindVertexArray(mesh.vao);
       bound = item.mesh;
     }
-    glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+    for (int cull = 0; cull < 2; ++cull) {
+      const DrawRanges& r = ranges_[cull];
+      if (r.counts.empty()) continue;
+      if ((cull == 1) != culling) {
+        if (cull == 1) {
+          glEnable(GL_CULL_FACE);
+        } else {
+          glDisable(GL_CULL_FACE);
+        }
+        culling = cull == 1;
+      }
+      for (const int count : r.counts) {
+        triangles_drawn_ += static_cast<size_t>(count) / 3;
+        if (cull == 1) triangles_drawn_culled_ += static_cast<size_t>(count) / 3;
+      }
+      if (r.counts.size() == 1) {
+        glDrawElements(GL_TRIANGLES, r.counts[0], GL_UNSIGNED_INT, r.offsets[0]);
+      } else {
+        glMultiDrawElements(GL_TRIANGLES, r.counts.data(), GL_UNSIGNED_INT, r.offsets.data(),
+                            static_cast<GLsizei>(r.counts.size()));
+      }
+    }
   }
   if (culling) glDisable(GL_CULL_FACE);
   glBindVertexArray(0);
 
   // Window row 0 is image row v = 0 (see gl_projection.h), so rows land top first as they are.
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, width, height, GL_RED, GL_FLOAT, out.depth.data());
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, out.depth.data());
   glReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_BYTE, out.labels.data());
   check_gl("render");
+  // The matrix's z row as GL got it, so that the inverse undoes exactly what the shader computed.
+  linearise_reverse_z(out.depth.data(), out.depth.size(), projection(2, 2), projection(2, 3));
 }
 
 std::unique_ptr<Renderer> make_default_renderer() { return std::make_unique<OsmesaRenderer>(); }
