@@ -10,3 +10,8 @@ target_sources(gaitbench_sim PRIVATE rgb_camera.cc keypoint_detector.cc)
 # that every clone gives the same bytes. None of these changes a value.
 set_source_files_properties(kinect_v1.cc TARGET_DIRECTORY gaitbench_sim PROPERTIES COMPILE_OPTIONS
   "$<$<CXX_COMPILER_ID:GNU>:-O3;-ffp-contract=off;-fno-trapping-math;-mtune-ctrl=use_gather_4parts,use_gather;-mprefer-vector-width=512>")
+# The projector-view warp's row passes, compiled for AVX2 and AVX-512 clones likewise (one
+# per-pixel division and compare a pixel): -O3, -fno-trapping-math for the selects, and
+# -ffp-contract=off so that every clone gives the same bytes.
+set_source_files_properties(kinect_projector_view.cc TARGET_DIRECTORY gaitbench_sim PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-O3;-ffp-contract=off;-fno-trapping-math;-mprefer-vector-width=512>")

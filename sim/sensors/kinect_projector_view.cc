@@ -4,9 +4,11 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "sim/core/errors.h"
+#include "sim/core/simd_clones.h"
 
 namespace gaitbench::sim {
 
@@ -28,9 +30,9 @@ int projector_margin_px(double fx_px, double baseline_m, double min_depth_m) {
 namespace {
 
 // floor(x) for x > -4096 without the libm call that baseline x86-64 makes of std::floor.
-inline int floor_int(float x) { return static_cast<int>(x + 4096.0f) - 4096; }
+GAITBENCH_SIMD_INLINE int floor_int(float x) { return static_cast<int>(x + 4096.0f) - 4096; }
 // ceil(x) for x >= 0, likewise.
-inline int ceil_int(float x) {
+GAITBENCH_SIMD_INLINE int ceil_int(float x) {
   const int i = static_cast<int>(x);
   return static_cast<float>(i) < x ? i + 1 : i;
 }
@@ -43,7 +45,7 @@ constexpr int kWarpBlock = 64;
 constexpr float kTiny = 1e-6f;  // m: guards divisions, far below any depth of interest
 
 // y where x > 0, else 0, for x not negative; by bits, without a branch.
-inline float masked(float x, float y) {
+GAITBENCH_SIMD_INLINE float masked(float x, float y) {
   const int32_t mask = -static_cast<int32_t>(std::bit_cast<int32_t>(x) > 0);
   return std::bit_cast<float>(mask & std::bit_cast<int32_t>(y));
 }
@@ -51,8 +53,8 @@ inline float masked(float x, float y) {
 // Inverse depth q (0 where nothing was hit) and projector column x = u - shift q, for pixels
 // u0 .. u0 + count - 1.
 template <int kCount>
-inline void warp_block(const float* __restrict z, int u0, float shift, float* __restrict q,
-                       float* __restrict x) {
+GAITBENCH_SIMD_INLINE void warp_block(const float* __restrict z, int u0, float shift,
+                                      float* __restrict q, float* __restrict x) {
   for (int i = 0; i < kCount; ++i) {
     // Dividing unconditionally (z + kTiny: std::max is a branch under NaN rules), then masking by
     // bits, keeps the loop free of branches, which the vectoriser needs. The guard moves q by a
@@ -62,26 +64,42 @@ inline void warp_block(const float* __restrict z, int u0, float shift, float* __
     x[i] = static_cast<float>(u0 + i) - shift * qi;
   }
 }
-inline void warp_tail(const float* z, int u0, int count, float shift, float* q, float* x) {
+GAITBENCH_SIMD_INLINE void warp_tail(const float* z, int u0, int count, float shift, float* q,
+                                     float* x) {
   for (int i = 0; i < count; ++i) {
     q[i] = z[i] > 0.0f ? 1.0f / z[i] : 0.0f;
     x[i] = static_cast<float>(u0 + i) - shift * q[i];
   }
 }
 
-// Whether every pair (i - 1, i) of the block starting at `q`, `x` has both pixels seen and steps
-// right in the projector: then no pixel of it folds back.
-inline bool steps_right(const float* __restrict q, const float* __restrict x) {
-  int bad = 0;
-  for (int i = 0; i < kBlock; ++i) {
-    bad |= (q[i - 1] > 0.0f) & (q[i] > 0.0f) & (x[i] > x[i - 1]) ? 0 : 1;
+// The flags of the pairs (p, p + 1) of a block starting at p0: both seen and within `connect` of
+// each other in inverse depth (one surface), and both seen with the second landing right of the
+// first. As bytes, without branches, so that the vectoriser takes the loop.
+template <int kCount>
+GAITBENCH_SIMD_INLINE void pair_flags(const float* __restrict q, const float* __restrict x,
+                                      float connect, uint8_t* __restrict linked,
+                                      uint8_t* __restrict steps_right) {
+  for (int i = 0; i < kCount; ++i) {
+    const bool seen = (q[i] > 0.0f) & (q[i + 1] > 0.0f);
+    linked[i] = static_cast<uint8_t>(seen & (std::abs(q[i + 1] - q[i]) <= connect));
+    steps_right[i] = static_cast<uint8_t>(seen & (x[i + 1] > x[i]));
   }
-  return bad == 0;
+}
+
+// Whether all kBlock flags from `flags` are set (flags are 0 or 1).
+GAITBENCH_SIMD_INLINE bool all_set(const uint8_t* flags) {
+  static_assert(kBlock == 16);
+  uint64_t a = 0;
+  uint64_t b = 0;
+  std::memcpy(&a, flags, 8);
+  std::memcpy(&b, flags + 8, 8);
+  constexpr uint64_t kOnes = 0x0101010101010101ull;
+  return (a & b) == kOnes;
 }
 
 // `count` copies of +infinity from `row`, in fixed blocks the -O2 vectoriser takes (std::fill_n's
 // loop of unknown trip count stays scalar there: a tenth of the warp on the reference scene).
-inline void fill_infinity(float* __restrict row, int count) {
+GAITBENCH_SIMD_INLINE void fill_infinity(float* __restrict row, int count) {
   constexpr float kInfinity = std::numeric_limits<float>::infinity();
   int i = 0;
   for (; i + kWarpBlock <= count; i += kWarpBlock) {
@@ -92,16 +110,18 @@ inline void fill_infinity(float* __restrict row, int count) {
 
 // An isolated pixel: its footprint is about one projector pixel wide, so it fills its nearest
 // column.
-inline void fill_own_column(float* p_row, int width, float x, float q) {
+GAITBENCH_SIMD_INLINE void fill_own_column(float* p_row, int width, float x, float q) {
   const int own = floor_int(x + 0.5f);
   if (own >= 0 && own < width) p_row[own] = std::min(p_row[own], 1.0f / q);
 }
 
 }  // namespace
 
-void warp_to_projector(const DepthImageF& camera_depth_m, const ProjectorWarpParams& params,
-                       ProjectorWarpScratch& scratch, DepthImageF& projector_depth_m,
-                       DepthImageF* camera_cropped_m) {
+GAITBENCH_SIMD_CLONES void warp_to_projector(const DepthImageF& camera_depth_m,
+                                             const ProjectorWarpParams& params,
+                                             ProjectorWarpScratch& scratch,
+                                             DepthImageF& projector_depth_m,
+                                             DepthImageF* camera_cropped_m) {
   params.validate();
   const int camera_width = camera_depth_m.width();
   const int width = params.width_px > 0 ? params.width_px : camera_width;
@@ -118,9 +138,14 @@ void warp_to_projector(const DepthImageF& camera_depth_m, const ProjectorWarpPar
   if (scratch.q.size() != n) {
     scratch.q.assign(n, 0.0f);
     scratch.x.assign(n, 0.0f);
+    // Padded so that a block test near the row's end reads flags that are 0.
+    scratch.linked.assign(n + kBlock, 0);
+    scratch.steps_right.assign(n + kBlock, 0);
   }
   float* const q = scratch.q.data();
   float* const x = scratch.x.data();
+  uint8_t* const linked_pair = scratch.linked.data();
+  uint8_t* const right_pair = scratch.steps_right.data();
   const auto shift = static_cast<float>(params.fx_px * params.baseline_m);  // px m: x = u - shift q
   const auto connect = static_cast<float>(params.connect_px) / shift;       // in inverse depth
   const float last = static_cast<float>(width - 1);
@@ -135,6 +160,13 @@ void warp_to_projector(const DepthImageF& camera_depth_m, const ProjectorWarpPar
       warp_block<kWarpBlock>(z_row + u0, u0, shift, q + u0, x + u0);
     }
     warp_tail(z_row + u0, u0, camera_width - u0, shift, q + u0, x + u0);
+    const int pairs = camera_width - 1;
+    int p0 = 0;
+    for (; p0 + kWarpBlock <= pairs; p0 += kWarpBlock) {
+      pair_flags<kWarpBlock>(q + p0, x + p0, connect, linked_pair + p0, right_pair + p0);
+    }
+    for (; p0 < pairs; ++p0)
+      pair_flags<1>(q + p0, x + p0, connect, linked_pair + p0, right_pair + p0);
     // Only surfaces that fold back over what the row has already mapped can shadow anything: a
     // pixel landing left of the farthest column so far (it is then nearer than the pixels that
     // landed there). The lit test reads the two columns around a point, so a fold writes every
@@ -144,17 +176,15 @@ void warp_to_projector(const DepthImageF& camera_depth_m, const ProjectorWarpPar
     float reach = -kInfinity;  // farthest column mapped so far
     float until = -kInfinity;  // columns below this are written
     bool prev_linked = false;
-    const auto is_linked = [&](int p) {
-      return q[p] > 0.0f && q[p + 1] > 0.0f && std::abs(q[p + 1] - q[p]) <= connect;
-    };
-    for (int u = 0; u < camera_width;) {
-      // Most blocks step right all along from beyond the reach: nothing to write there.
-      // (Tried at block boundaries only, so a failed try costs one test per block.)
-      if (u % kBlock == 1 && u + kBlock <= camera_width && x[u] > reach && x[u - 1] >= until &&
-          steps_right(q + u, x + u)) {
+    if (camera_width > 0 && q[0] > 0.0f) reach = x[0];  // the first pixel: no pair yet
+    for (int u = 1; u < camera_width;) {
+      // Most runs step right all along from beyond the reach: nothing to write there. (The pairs
+      // (u - 1, u) .. (u + kBlock - 2, u + kBlock - 1) step right, by the flags.) One branch on
+      // all the tests, which change together at a fold's ends.
+      if ((x[u] > reach) & (x[u - 1] >= until) & all_set(right_pair + u - 1)) {
         u += kBlock;
         reach = x[u - 1];
-        prev_linked = is_linked(u - 2);
+        prev_linked = linked_pair[u - 2] != 0;
         continue;
       }
       const float qu = q[u];
@@ -162,25 +192,23 @@ void warp_to_projector(const DepthImageF& camera_depth_m, const ProjectorWarpPar
         if (x[u] < reach) until = std::max(until, reach + 1.0f);
         reach = std::max(reach, x[u]);
       }
-      if (u > 0) {
-        const int p = u - 1;  // the pair (p, u)
-        const bool linked = is_linked(p);
-        const float x0 = x[p];
-        if (linked) {
-          const float lo = std::min(x0, x[u]);
-          if (lo < until) {
-            const float hi = std::min(std::max(x0, x[u]), last);
-            const float dx = x[u] - x0;
-            const float slope = std::abs(dx) > 1e-6f ? (qu - q[p]) / dx : 0.0f;
-            for (int j = ceil_int(std::max(lo, 0.0f)); static_cast<float>(j) <= hi; ++j) {
-              p_row[j] = std::min(p_row[j], 1.0f / (q[p] + slope * (static_cast<float>(j) - x0)));
-            }
+      const int p = u - 1;  // the pair (p, u)
+      const bool linked = linked_pair[p] != 0;
+      const float x0 = x[p];
+      if (linked) {
+        const float lo = std::min(x0, x[u]);
+        if (lo < until) {
+          const float hi = std::min(std::max(x0, x[u]), last);
+          const float dx = x[u] - x0;
+          const float slope = std::abs(dx) > 1e-6f ? (qu - q[p]) / dx : 0.0f;
+          for (int j = ceil_int(std::max(lo, 0.0f)); static_cast<float>(j) <= hi; ++j) {
+            p_row[j] = std::min(p_row[j], 1.0f / (q[p] + slope * (static_cast<float>(j) - x0)));
           }
-        } else if (!prev_linked && q[p] > 0.0f && x0 < until) {
-          fill_own_column(p_row, width, x0, q[p]);  // a surface one pixel wide
         }
-        prev_linked = linked;
+      } else if (!prev_linked && q[p] > 0.0f && x0 < until) {
+        fill_own_column(p_row, width, x0, q[p]);  // a surface one pixel wide
       }
+      prev_linked = linked;
       ++u;
     }
     const int end = camera_width - 1;

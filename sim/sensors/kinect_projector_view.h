@@ -25,6 +25,7 @@
 // bench/micro/kinect_projector_view_benchmark: the warp costs about half a render of a simple
 // scene.
 
+#include <cstdint>
 #include <vector>
 
 #include "sim/core/image.h"
@@ -50,6 +51,10 @@ int projector_margin_px(double fx_px, double baseline_m, double min_depth_m);
 struct ProjectorWarpScratch {
   std::vector<float> q;  // inverse depth of each camera pixel, 1/m (0 = none)
   std::vector<float> x;  // its projector column
+  // Flags of the pair (p, p + 1), padded by kFlagPad: both seen and one surface (linked), and both
+  // seen with p + 1 landing right of p (steps right).
+  std::vector<uint8_t> linked;
+  std::vector<uint8_t> steps_right;
 };
 
 // Writes into `projector_depth_m` (resized to width_px by the camera image's height when it

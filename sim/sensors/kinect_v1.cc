@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim/core/errors.h"
+#include "sim/core/simd_clones.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -16,17 +17,11 @@
 namespace gaitbench::sim {
 namespace {
 
-// The passes are also compiled for AVX2 (eight floats a register, gathers for the table look-ups)
-// and AVX-512 (x86-64-v4: sixteen), the best the CPU runs chosen at load time. This file is built
-// with -ffp-contract=off (sim/sensors/CMakeLists.txt: no FMA contraction), so that every clone
-// gives the same bits: the same IEEE operations in the same order, only more at once.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define GAITBENCH_KINECT_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
-#else
-#define GAITBENCH_KINECT_CLONES
-#endif
+// The passes are also compiled for AVX2 and AVX-512, the best the CPU runs chosen at load time
+// (sim/core/simd_clones.h; gathers for the table look-ups), with the same bits from every clone.
+#define GAITBENCH_KINECT_CLONES GAITBENCH_SIMD_CLONES
 // The per-chunk helpers are inlined into each clone, so that they are compiled for its target.
-#define GAITBENCH_KINECT_INLINE [[gnu::always_inline]] inline
+#define GAITBENCH_KINECT_INLINE GAITBENCH_SIMD_INLINE
 
 // Blocks of the frame's stream: axial bits from 0 (by rows), lateral bits from kLateralBlock (by
 // 16-pixel groups), holes from kHoleBlock.
