@@ -50,6 +50,9 @@ void FloorModel::classify(const sim::DepthImageMm& depth, const sim::PinholeCame
   const float half_w = static_cast<float>(params_.roi_half_width_m);
   const int mask_frames = params_.rollator_mask_frames;
   const int tol_mm = static_cast<int>(params_.rollator_static_tol_m * 1000.0 + 0.5);
+  const float below = -static_cast<float>(params_.floor_outlier_depth_m);
+  floor_cells_ = 0;
+  below_floor_cells_ = 0;
   for (int j = 0; j < grid_h_; ++j) {
     const uint16_t* row = depth.row(std::min(j * step, depth.height() - 1));
     for (int i = 0; i < grid_w_; ++i) {
@@ -70,6 +73,10 @@ void FloorModel::classify(const sim::DepthImageMm& depth, const sim::PinholeCame
       grid.p_R[c] = p;
       if (p.z() < floor) {
         grid.cls[c] = CellClass::kGround;
+        if (p.x() >= x_min && p.x() <= x_max && std::abs(p.y()) <= half_w) {
+          ++floor_cells_;
+          below_floor_cells_ += p.z() < below;
+        }
         continue;
       }
       if (mask_frames > 0 && run_len_[c] >= mask_frames) rollator_mm_[c] = run_mm_[c];

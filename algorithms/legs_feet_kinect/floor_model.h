@@ -39,6 +39,11 @@ class FloorModel {
   void classify(const sim::DepthImageMm& depth, const sim::PinholeCamera& camera,
                 const sim::Pose& X_RC, PointGrid& grid);
   int rollator_cells() const;
+  // The last frame's floor check: cells over the region of interest's footprint at floor level
+  // (below floor_margin_m) and, of them, those further below the calibrated floor than
+  // floor_outlier_depth_m (a floor that moved: the depth image is corrupted).
+  int floor_cells() const { return floor_cells_; }
+  int below_floor_cells() const { return below_floor_cells_; }
 
  private:
   void prepare(const sim::PinholeCamera& camera, const sim::Pose& X_RC);
@@ -53,6 +58,8 @@ class FloorModel {
   // Rollator mask, per cell: the depth of the current run of steady readings and its length, and
   // the rollator's depth (0 = none).
   std::vector<uint16_t> run_mm_, run_len_, rollator_mm_;
+  int floor_cells_ = 0;
+  int below_floor_cells_ = 0;
 };
 
 }  // namespace gaitbench::algorithms::legs_feet_kinect

@@ -23,6 +23,12 @@ const std::vector<Entry>& entries() {
       {{"grid_step_px", "px", "use every n-th pixel of rows and columns"}, &P::grid_step_px},
       {{"floor_margin_m", "m", "height over the floor below which a point is ground"},
        &P::floor_margin_m},
+      {{"floor_outlier_depth_m", "m", "a floor cell this far below the floor has moved"},
+       &P::floor_outlier_depth_m},
+      {{"floor_outlier_share", "", "share of moved floor cells that marks a corrupted frame"},
+       &P::floor_outlier_share},
+      {{"floor_check_min_cells", "cells", "fewer floor cells than this: no floor check"},
+       &P::floor_check_min_cells},
       {{"roi_max_height_m", "m", "points above are not legs or feet"}, &P::roi_max_height_m},
       {{"roi_x_min_m", "m", "region of interest, rollator x from"}, &P::roi_x_min_m},
       {{"roi_x_max_m", "m", "region of interest, rollator x to"}, &P::roi_x_max_m},
@@ -119,6 +125,11 @@ void LegsFeetKinectParams::validate() const {
   events.validate();
   require(grid_step_px >= 1 && grid_step_px <= 8, "grid_step_px", "must be in [1, 8]");
   require(floor_margin_m >= 0 && floor_margin_m < 0.2, "floor_margin_m", "must be in [0, 0.2)");
+  require(floor_outlier_depth_m > 0 && floor_outlier_depth_m < 1, "floor_outlier_depth_m",
+          "must be in (0, 1)");
+  require(floor_outlier_share > 0 && floor_outlier_share <= 1, "floor_outlier_share",
+          "must be in (0, 1]");
+  require(floor_check_min_cells >= 1, "floor_check_min_cells", "must be >= 1");
   require(roi_max_height_m > floor_margin_m, "roi_max_height_m", "must be > floor_margin_m");
   require(roi_x_min_m < roi_x_max_m, "roi_x_min_m", "must be < roi_x_max_m");
   require(roi_half_width_m > 0, "roi_half_width_m", "must be > 0");

@@ -24,6 +24,18 @@ struct LegsFeetKinectParams {
                                    // row is the rollator at that depth, learnt all along (a
                                    // walking foot moves on within 0.5 s); 0 = no mask (ours)
   double rollator_static_tol_m = 0.01;  // m; depth spread a static pixel may have (ours)
+  // The floor check: the paper computes the floor plane once and for all (III-A), so a frame
+  // whose floor is no longer on it has a corrupted depth image (a wrong disparity offset moves the
+  // whole scene along the rays, the floor too; a torn block or speckle moves part of it). Such a
+  // frame is not measured: both sides are predicted (IV), and it counts towards no restart.
+  double floor_outlier_depth_m = 0.03;  // m; a floor-level cell (below floor_margin_m, over the
+                                        // region of interest) further below the calibrated floor
+                                        // than this has moved (ours: MEASURED below)
+  double floor_outlier_share = 0.02;    // share of the floor-level cells that may be that far
+                                        // below before the frame is corrupted; 1 = no check
+                                        // (ours: MEASURED below)
+  int floor_check_min_cells = 200;      // cells; with fewer floor-level cells (the floor hidden)
+                                        // the frame is not checked (ours)
 
   // --- III-B.5: initial segmentation (Fig. 4) ---
   double connect_jump_m = 0.03;  // m; neighbouring cells closer than this in 3D are connected

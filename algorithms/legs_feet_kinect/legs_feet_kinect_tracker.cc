@@ -32,6 +32,11 @@ const char* const kLegRadius[2] = {"leg_radius_l", "leg_radius_r"};
 
 }  // namespace
 
+bool LegsFeetKinectTracker::floor_moved(int floor_cells, int below_floor_cells) const {
+  return floor_cells >= params_.floor_check_min_cells &&
+         below_floor_cells > params_.floor_outlier_share * floor_cells;
+}
+
 LegsFeetKinectTracker::LegsFeetKinectTracker(LegsFeetKinectParams params)
     : params_((params.validate(), params)),
       floor_(params_),
@@ -110,6 +115,13 @@ void LegsFeetKinectTracker::filter_side(int s, double dt, Estimate& out) {
   } else if (f.initialised()) {
     f.apply_constraints();
   }
+  // A corrupted frame (the floor check) is not reported: the filter is predicted through it, and
+  // what it would report is a guess the image cannot confirm. Nor is it counted among the frames
+  // coasted (max_coast_frames counts the frames reported without a measurement).
+  if (diag_.frame_outlier) {
+    last_pitch_[si].reset();
+    return;
+  }
   frames_unmeasured_[si] = measured ? 0 : frames_unmeasured_[si] + 1;
   const std::optional<double> last_pitch = last_pitch_[si];
   last_pitch_[si].reset();
@@ -183,6 +195,11 @@ Estimate LegsFeetKinectTracker::process(const FrameSet& frames) {
   }
   if (view != nullptr) {
     floor_.classify(*view->depth_mm, view->camera, view->X_RC, grid_);
+    diag_.floor_cells = floor_.floor_cells();
+    diag_.below_floor_cells = floor_.below_floor_cells();
+    diag_.frame_outlier = floor_moved(diag_.floor_cells, diag_.below_floor_cells);
+  }
+  if (view != nullptr && !diag_.frame_outlier) {
     for (CellClass c : grid_.cls) diag_.omega_cells += c == CellClass::kOmega;
     segmenter_.segment(grid_, seeds_);
     grower_.start_frame(grid_);

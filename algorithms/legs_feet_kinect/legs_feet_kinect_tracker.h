@@ -41,6 +41,9 @@ struct SideDiagnostics {
 
 struct FrameDiagnostics {
   int omega_cells = 0;
+  int floor_cells = 0;          // the floor check (FloorModel::floor_cells)
+  int below_floor_cells = 0;    // ... of them, further below the calibrated floor
+  bool frame_outlier = false;   // the floor moved: the frame was not measured
   std::array<SideDiagnostics, 2> side;
 };
 
@@ -63,6 +66,8 @@ class LegsFeetKinectTracker final : public Tracker {
 
  private:
   void measure_side(int side);
+  // The floor check of the params (floor_outlier_share): the frame's depth image is corrupted.
+  bool floor_moved(int floor_cells, int below_floor_cells) const;
   void filter_side(int side, double dt, Estimate& out);
 
   LegsFeetKinectParams params_;
