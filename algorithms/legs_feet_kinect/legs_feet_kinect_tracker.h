@@ -41,9 +41,9 @@ struct SideDiagnostics {
 
 struct FrameDiagnostics {
   int omega_cells = 0;
-  int floor_cells = 0;          // the floor check (FloorModel::floor_cells)
-  int below_floor_cells = 0;    // ... of them, further below the calibrated floor
-  bool frame_outlier = false;   // the floor moved: the frame was not measured
+  int floor_cells = 0;         // the floor check (FloorModel::floor_cells)
+  int below_floor_cells = 0;   // ... of them, further below the calibrated floor
+  bool frame_outlier = false;  // the floor moved: the frame was not measured
   std::array<SideDiagnostics, 2> side;
 };
 

@@ -55,6 +55,9 @@ struct SceneScore {
   std::array<std::vector<double>, 3> nis;  // squared Mahalanobis distance per point, gated frames
   int gated = 0, rejected = 0;             // measured sides the gate saw, and rejected
   double corrupt_nis[2][3] = {};           // the same in the corrupted frame, per side
+  int frame_outliers = 0;                  // frames the floor check called corrupted
+  bool corrupt_flagged = false;            // ... the corrupted frame among them
+  int corrupt_joints_reported = 0;         // joints estimated in the corrupted frame
 };
 
 // The foot counts as visible when its toe and ankle surfaces are seen.
@@ -138,7 +141,10 @@ SceneScore run_scene(const std::vector<std::string>& sets, int frames, int corru
       ++score.gated;
       score.rejected += sd.update.accepted_count() == 0;
     }
+    score.frame_outliers += tracker.diagnostics().frame_outlier;
     if (f == corrupt_frame) {
+      score.corrupt_flagged = tracker.diagnostics().frame_outlier;
+      for (const auto& j : e.joints) score.corrupt_joints_reported += j.has_value();
       const auto& d = tracker.diagnostics();
       for (int s = 0; s < 2; ++s) {
         const auto& sd = d.side[static_cast<size_t>(s)];
@@ -320,10 +326,13 @@ TEST(LegsFeetKinectTrackerTest, TracksFeetOnTheShippedScene) {
 // toes stay near where they were. At 15 cm the fits fail and the filter predicts; at 8 cm a side
 // fits (frames 100 and 200 here) and its Mahalanobis gate rejects it: the toe's squared distance
 // is 24-32 against the gate's 11.3.
+// (The floor check is off here: it alone would keep the frame from the gate, FloorCheck... below.)
 TEST(LegsFeetKinectTrackerTest, CorruptedFrameIsRejectedNotFollowed) {
   int fitted = 0;
+  LegsFeetKinectParams no_floor_check = test_params();
+  no_floor_check.floor_outlier_share = 1.0;
   for (const auto& [frame, mm] : {std::pair{100, 150}, std::pair{100, 80}, std::pair{200, 80}}) {
-    const SceneScore s = run_scene({}, frame + 3, frame, mm);
+    const SceneScore s = run_scene({}, frame + 3, frame, mm, no_floor_check);
     std::printf("frame %d shifted %d mm: sides measured %d, followed %d, worst toe error %.1f mm\n",
                 frame, mm, s.corrupt_sides_measured, s.corrupt_sides_followed, s.corrupt_toe_mm);
     EXPECT_EQ(s.corrupt_sides_followed, 0) << frame << " " << mm;
@@ -331,6 +340,47 @@ TEST(LegsFeetKinectTrackerTest, CorruptedFrameIsRejectedNotFollowed) {
     fitted += s.corrupt_sides_measured;
   }
   EXPECT_GE(fitted, 2);  // the gate, not the fits, did the rejecting at 8 cm
+}
+
+// The floor check: a depth image shifted 8 or 15 cm moves the floor (the calibrated plane z = 0)
+// down by centimetres, so the frame is called corrupted, neither measured nor reported; the clean
+// frames before it never are (measured: none of their floor-level cells lies 3 cm below the floor,
+// against 95 % of them in a shifted frame).
+TEST(LegsFeetKinectTrackerTest, FloorCheckCallsAShiftedFrameCorruptedAndNoCleanOne) {
+  for (const auto& [frame, mm] : {std::pair{60, 80}, std::pair{100, 150}, std::pair{140, 80}}) {
+    const SceneScore s = run_scene({}, frame + 1, frame, mm);
+    EXPECT_TRUE(s.corrupt_flagged) << frame << " " << mm;
+    EXPECT_EQ(s.frame_outliers, 1) << frame << " " << mm;  // that frame alone
+    EXPECT_EQ(s.corrupt_joints_reported, 0) << frame << " " << mm;
+    EXPECT_EQ(s.corrupt_sides_measured, 0) << frame << " " << mm;
+  }
+}
+
+// A corrupted frame is predicted through, not counted as coasting: the frame after it is measured
+// and its toes are where a clean run puts them (the filters were neither reset nor restarted).
+TEST(LegsFeetKinectTrackerTest, FrameAfterACorruptedOneIsTrackedAsWithout) {
+  const SceneScore clean = run_scene({}, 102);
+  const SceneScore s = run_scene({}, 102, 100, 80);
+  ASSERT_TRUE(s.corrupt_flagged);
+  ASSERT_FALSE(s.toe_mm.empty());
+  EXPECT_LT(s.toe_mm.back(), clean.toe_mm.back() + 15.0);  // the last frame's right toe
+}
+
+// The floor check's parameters are validated.
+TEST(LegsFeetKinectTrackerTest, FloorCheckParamsAreValidated) {
+  LegsFeetKinectParams p;
+  p.floor_outlier_share = 0.0;
+  EXPECT_THROW(p.validate(), sim::ParamError);
+  p = {};
+  p.floor_outlier_depth_m = -0.01;
+  EXPECT_THROW(p.validate(), sim::ParamError);
+  p = {};
+  p.floor_check_min_cells = 0;
+  EXPECT_THROW(p.validate(), sim::ParamError);
+  p = {};
+  set_param(p, "floor_outlier_share", "1");
+  EXPECT_EQ(p.floor_outlier_share, 1.0);
+  EXPECT_NO_THROW(p.validate());
 }
 
 // Issue 7's variations: the subject's height and speed at both ends of their ranges and two
