@@ -111,6 +111,9 @@ const std::vector<Entry>& entries() {
       {{"reinit_after_rejections", "frames",
         "frames a point is rejected before the filter restarts"},
        &P::reinit_after_rejections},
+      {{"outlier_delays_restart", "bool",
+        "a corrupted frame (floor check) does not count towards a restart"},
+       &P::outlier_delays_restart},
   };
   return kEntries;
 }

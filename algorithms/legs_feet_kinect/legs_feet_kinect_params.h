@@ -27,13 +27,20 @@ struct LegsFeetKinectParams {
   // The floor check: the paper computes the floor plane once and for all (III-A), so a frame
   // whose floor is no longer on it has a corrupted depth image (a wrong disparity offset moves the
   // whole scene along the rays, the floor too; a torn block or speckle moves part of it). Such a
-  // frame is not measured: both sides are predicted (IV), and it counts towards no restart.
+  // frame is neither measured nor reported: both filters are predicted through it (IV), and no
+  // restart starts from it.
+  // Measured on the shipped scene (10 s, seed 1, 43-47 thousand floor-level cells a frame): of a
+  // clean frame's, at most 1 lies 3 cm below (0.002 %); of a frame corrupted by the harness
+  // (bench/harness/outlier_injection.h, 8 cm), 95-97 % (shift), 20-32 % (region), 2.3-2.5 %
+  // (spikes: 5 % of the readings, half of them farther).
   double floor_outlier_depth_m = 0.03;  // m; a floor-level cell (below floor_margin_m, over the
                                         // region of interest) further below the calibrated floor
-                                        // than this has moved (ours: MEASURED below)
-  double floor_outlier_share = 0.02;    // share of the floor-level cells that may be that far
-                                        // below before the frame is corrupted; 1 = no check
-                                        // (ours: MEASURED below)
+                                        // than this has moved (ours: 2 cm was the ground band's
+                                        // margin, 3 cm is over the clean floor's noise; figures
+                                        // above)
+  double floor_outlier_share = 0.005;   // share of the floor-level cells that may be that far
+                                        // below before the frame is corrupted; 1 = no check (ours:
+                                        // 250 times a clean frame's worst, a fifth of spikes')
   int floor_check_min_cells = 200;      // cells; with fewer floor-level cells (the floor hidden)
                                         // the frame is not checked (ours)
 
@@ -149,9 +156,16 @@ struct LegsFeetKinectParams {
                              // a constant velocity does not hold through a swing for long, and
                              // 5 frames (the earlier value) of it were most of the elevation
                              // errors beyond 5 deg (ours)
-  int reinit_after_rejections = 2;  // consecutive frames one point is measured and rejected
-                                    // before the side's filter restarts from the measurement:
-                                    // its track is lost (ours)
+  int reinit_after_rejections = 2;      // consecutive frames one point is measured and rejected
+                                        // before the side's filter restarts from the measurement:
+                                        // its track is lost (ours)
+  bool outlier_delays_restart = false;  // true: a frame the floor check calls corrupted leaves
+                                        // those counts as they were; false, it adds one to each
+                                        // (it confirmed nothing), so a lost track restarts at the
+                                        // same clean frame as without the corrupted one. With true,
+                                        // seeds 2 and 3 of the shipped scene (--inject-outliers
+                                        // 10) each had a frame after a corrupted one 85-230 mm off
+                                        // where the clean run had restarted (ours)
 
   // --- Heel strike and toe off (gait_event_detector.h; keys event_*) ---
   GaitEventParams events;

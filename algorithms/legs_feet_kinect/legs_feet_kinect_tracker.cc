@@ -119,6 +119,12 @@ void LegsFeetKinectTracker::filter_side(int s, double dt, Estimate& out) {
   // what it would report is a guess the image cannot confirm. Nor is it counted among the frames
   // coasted (max_coast_frames counts the frames reported without a measurement).
   if (diag_.frame_outlier) {
+    // The frame confirmed no point of the track: with outlier_delays_restart false it counts as a
+    // rejection of each, so a track the next clean frame rejects restarts there, from that clean
+    // measurement, when it would have without the corrupted frame (never from the corrupted one).
+    if (f.initialised() && !params_.outlier_delays_restart) {
+      for (int& r : rejections_[si]) ++r;
+    }
     last_pitch_[si].reset();
     return;
   }

@@ -182,7 +182,9 @@ const LiveOutliers& live_outliers() {
     std::vector<algorithms::TrackerSpec> specs;
     for (const char* t :
          {"oracle", "perturbed_oracle:sigma_m=0.01", "legs_feet_kinect",
-          "legs_feet_kinect:gate_chi2=1e12", "legs_feet_kinect:reinit_after_rejections=1000"}) {
+          // The gate alone (the floor check off: it keeps every corrupted frame from the gate).
+          "legs_feet_kinect:gate_chi2=1e12,floor_outlier_share=1",
+          "legs_feet_kinect:reinit_after_rejections=1000,floor_outlier_share=1"}) {
       specs.push_back(algorithms::parse_tracker_spec(t));
     }
     RunOptions options;
@@ -250,13 +252,9 @@ TEST(OutlierInjectionTest, WithoutItsGateLegsFeetKinectFollowsAndWithItRejects) 
   EXPECT_LE(defaults->followed + defaults->disturbed, ungated->followed + ungated->disturbed);
 }
 
-// Issue 7's criterion on the defaults. Fails today (2 followed, 1 disturbed of 5):
-// reinit_after_rejections = 2 restarts a side from the corrupted measurement when its previous
-// frame was (ordinarily) rejected too, or from the next frame's when that one is rejected as well;
-// and a side just (re)initialised has a covariance too wide for the gate to reject anything (on
-// the full 10 s scene this follows one frame even without restarts). Enable once the tracker
-// rejects a lone corrupted frame in those states too.
-TEST(OutlierInjectionTest, DISABLED_LegsFeetKinectDefaultsRejectEveryCorruptedFrame) {
+// Issue 7's criterion on the defaults: the floor check (legs_feet_kinect_params.h) calls every
+// corrupted frame corrupted, and the tracker neither measures nor reports it.
+TEST(OutlierInjectionTest, LegsFeetKinectDefaultsRejectEveryCorruptedFrame) {
   const auto& defaults = live_outliers().reports[2].outliers;
   ASSERT_TRUE(defaults);
   EXPECT_EQ(defaults->followed, 0);
