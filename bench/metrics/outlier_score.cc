@@ -98,8 +98,13 @@ std::optional<OutlierScore> score_outliers(const TrackerRun& run) {
         const EstimateRow* c = at(twin, frames[k].stamp.ns);
         if (m == nullptr || c == nullptr || !m->p_RJ[j] || !c->p_RJ[j]) continue;
         const Eigen::Vector3d added = *m->p_RJ[j] - *c->p_RJ[j] - before;
-        move = std::max(move, added.norm());
-        along = std::max(along, spikes ? added.norm() : added.dot(f.direction_R[j]));
+        double cap = std::numeric_limits<double>::infinity();
+        if (frames[k].p_RJ[j].allFinite()) {
+          cap = std::max(0.0, (*m->p_RJ[j] - frames[k].p_RJ[j]).norm() -
+                                  (*c->p_RJ[j] - frames[k].p_RJ[j]).norm());
+        }
+        move = std::max(move, std::min(added.norm(), cap));
+        along = std::max(along, std::min(spikes ? added.norm() : added.dot(f.direction_R[j]), cap));
         if (w == 0 && frames[k].p_RJ[j].allFinite()) {
           error_sum += (*m->p_RJ[j] - frames[k].p_RJ[j]).norm();
           clean_sum += (*c->p_RJ[j] - frames[k].p_RJ[j]).norm();

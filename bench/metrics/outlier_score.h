@@ -9,6 +9,13 @@
 //                 either is missing there: the streams were identical before);
 //   m_j(k)      = dev_j(k) - dev_j(f-1): what this corruption added to any divergence an earlier
 //                 one left;
+//   w_j(k)      = |estimate_j(k) - truth_j(k)| - |twin_j(k) - truth_j(k)|: how much farther from
+//   the
+//                 truth the tracker is than its twin. A move counts only as far as it made the
+//                 tracker worse: |m_j(k)| and m_j(k) . u_j below are capped at w_j(k) (and count 0
+//                 where w_j(k) <= 0), so a twin that itself lost the track after the frame (it
+//                 rejected a good measurement that the tracker took) is not read as the tracker
+//                 following the corruption. Without truth at k, uncapped.
 //   over the joints the corruption displaced (displacement d_j > 0) and both estimated in the
 //   window:
 //   ratio       = max over j, k of |m_j(k)| / d_j            (moved at all)

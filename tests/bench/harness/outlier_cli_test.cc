@@ -44,12 +44,14 @@ TEST(OutlierCliTest, DatasetRunCorruptsAndJudgesTheSameFramesAsLive) {
     EXPECT_EQ(live["followed"].get<int>() + live["disturbed"].get<int>() +
                   live["rejected"].get<int>() + live["unaffected"].get<int>(),
               3);
-    // Depth PNGs hold the same millimetres the live run hands over: the same verdicts.
+    // Depth PNGs hold the same millimetres the live run hands over: the same verdicts. The jumps
+    // agree to the precision of the recorded truth (frames.csv: micrometres), which the rule reads
+    // to cap a move at how much worse it made the tracker.
     for (size_t k = 0; k < 3; ++k) {
       EXPECT_EQ(rec["frames"][k]["frame"], live["frames"][k]["frame"]) << t;
       EXPECT_EQ(rec["frames"][k]["outcome"], live["frames"][k]["outcome"]) << t;
       EXPECT_NEAR(rec["frames"][k]["jump_mm"].get<double>(),
-                  live["frames"][k]["jump_mm"].get<double>(), 1e-6)
+                  live["frames"][k]["jump_mm"].get<double>(), 1e-3)
           << t;
     }
   }
