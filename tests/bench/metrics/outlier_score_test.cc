@@ -74,6 +74,30 @@ TEST(OutlierScoreTest, FollowedDisturbedAndRejectedByTheRule) {
   EXPECT_EQ(score_outliers(run)->frames[2].jump_mm, 0.0);
 }
 
+TEST(OutlierScoreTest, ATwinThatLosesTheTrackIsNotTheTrackerFollowing) {
+  TrackerRun run = run_with_injection();
+  // At the frame after corrupted frame 80 the clean twin is 100 mm off the truth along the
+  // corruption's direction, and the tracker on the truth: 100 mm apart, but the tracker is the
+  // nearer of the two, so it did not follow.
+  run.outliers->clean.rows[81].p_RJ[kToe]->x() += 0.1;
+  auto s = score_outliers(run);
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->frames[1].outcome, "rejected");
+  EXPECT_NEAR(s->frames[1].jump_mm, 0.0, 1e-9);
+  // The tracker 40 mm off the truth with the corruption (140 mm from its twin): still nearer the
+  // truth than its twin, rejected.
+  run.estimates.rows[81].p_RJ[kToe]->x() -= 0.04;
+  s = score_outliers(run);
+  EXPECT_EQ(s->frames[1].outcome, "rejected");
+  // 160 mm off: 60 mm worse than its twin, and the move (260 mm along the corruption) counts as
+  // those 60 mm, more than half the 80 mm displacement: followed.
+  run.estimates.rows[81].p_RJ[kToe]->x() -= 0.12;
+  s = score_outliers(run);
+  EXPECT_NEAR(s->frames[1].jump_mm, 60.0, 1e-6);
+  EXPECT_NEAR(s->frames[1].along_ratio, 0.75, 1e-6);
+  EXPECT_EQ(s->frames[1].outcome, "followed");
+}
+
 TEST(OutlierScoreTest, AnEarlierDivergenceIsNotCountedAgain) {
   TrackerRun run = run_with_injection();
   // The tracker is 70 mm off its twin from frame 39 on (an earlier corruption's legacy).
