@@ -19,11 +19,7 @@ uint32_t find_root(std::vector<uint32_t>& parent, uint32_t v) {
 
 }  // namespace
 
-MeshComponents find_components(const TriangleMesh& mesh) {
-  MeshComponents out;
-  const size_t triangles = mesh.triangle_count();
-  if (triangles == 0) return out;
-  // Vertices identified by position.
+PositionIds vertex_ids_by_position(const TriangleMesh& mesh) {
   auto bits = [](float x) { return std::bit_cast<uint32_t>(x + 0.0f); };  // -0 and +0 alike
   struct Hash {
     size_t operator()(const std::array<uint32_t, 3>& k) const {
@@ -32,14 +28,25 @@ MeshComponents find_components(const TriangleMesh& mesh) {
     }
   };
   std::unordered_map<std::array<uint32_t, 3>, uint32_t, Hash> ids;
-  std::vector<uint32_t> canonical(mesh.vertex_count());
+  PositionIds out;
+  out.of_vertex.resize(mesh.vertex_count());
   for (size_t i = 0; i < mesh.vertex_count(); ++i) {
     const Eigen::Vector3f& p = mesh.positions[i];
     const std::array<uint32_t, 3> key = {bits(p.x()), bits(p.y()), bits(p.z())};
-    canonical[i] = ids.try_emplace(key, static_cast<uint32_t>(ids.size())).first->second;
+    out.of_vertex[i] = ids.try_emplace(key, static_cast<uint32_t>(ids.size())).first->second;
   }
+  out.count = static_cast<uint32_t>(ids.size());
+  return out;
+}
+
+MeshComponents find_components(const TriangleMesh& mesh) {
+  MeshComponents out;
+  const size_t triangles = mesh.triangle_count();
+  if (triangles == 0) return out;
+  const PositionIds ids = vertex_ids_by_position(mesh);
+  const std::vector<uint32_t>& canonical = ids.of_vertex;
   // Union of the corners of every triangle.
-  std::vector<uint32_t> parent(ids.size());
+  std::vector<uint32_t> parent(ids.count);
   std::iota(parent.begin(), parent.end(), 0u);
   for (size_t t = 0; t < triangles; ++t) {
     const uint32_t a = find_root(parent, canonical[mesh.indices[3 * t]]);
@@ -49,7 +56,7 @@ MeshComponents find_components(const TriangleMesh& mesh) {
     }
   }
   // Number the components in the order of their first triangle; boxes over their corners.
-  std::vector<uint32_t> number(ids.size(), UINT32_MAX);
+  std::vector<uint32_t> number(ids.count, UINT32_MAX);
   out.of_triangle.resize(triangles);
   for (size_t t = 0; t < triangles; ++t) {
     const uint32_t root = find_root(parent, canonical[mesh.indices[3 * t]]);

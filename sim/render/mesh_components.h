@@ -25,6 +25,15 @@ struct MeshComponents {
   std::vector<MeshComponent> components;
 };
 
+// One id per distinct vertex position (-0 and +0 alike), numbered in the order of first
+// appearance: builders duplicate vertices along seams to carry different normals, and both the
+// part search and the renderer's closedness test must see through that.
+struct PositionIds {
+  std::vector<uint32_t> of_vertex;  // id of each vertex's position
+  uint32_t count = 0;               // distinct positions
+};
+PositionIds vertex_ids_by_position(const TriangleMesh& mesh);
+
 // Triangles are connected through shared vertex positions (builders duplicate vertices along
 // seams to carry different normals). Components are numbered in the order of their first triangle.
 // A degenerate triangle (two corners at one position) makes its component open.

@@ -132,20 +132,7 @@ GLuint compile_shader(GLenum kind, const char* source, const char* what) {
 // Then a ray from outside always meets a front face first, so culling back faces is invisible.
 bool closed_and_oriented(const TriangleMesh& mesh) {
   if (mesh.indices.empty()) return false;
-  auto bits = [](float x) { return std::bit_cast<uint32_t>(x + 0.0f); };  // -0 and +0 alike
-  struct Hash {
-    size_t operator()(const std::array<uint32_t, 3>& k) const {
-      return (static_cast<size_t>(k[0]) * 73856093u) ^ (static_cast<size_t>(k[1]) * 19349663u) ^
-             (static_cast<size_t>(k[2]) * 83492791u);
-    }
-  };
-  std::unordered_map<std::array<uint32_t, 3>, uint32_t, Hash> ids;
-  std::vector<uint32_t> canonical(mesh.vertex_count());
-  for (size_t i = 0; i < mesh.vertex_count(); ++i) {
-    const Eigen::Vector3f& p = mesh.positions[i];
-    const std::array<uint32_t, 3> key = {bits(p.x()), bits(p.y()), bits(p.z())};
-    canonical[i] = ids.try_emplace(key, static_cast<uint32_t>(ids.size())).first->second;
-  }
+  const std::vector<uint32_t> canonical = vertex_ids_by_position(mesh).of_vertex;
   std::unordered_map<uint64_t, int> edges;
   edges.reserve(mesh.indices.size());
   for (size_t t = 0; t < mesh.triangle_count(); ++t) {
