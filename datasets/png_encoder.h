@@ -11,7 +11,10 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <type_traits>
 #include <vector>
+
+#include "sim/core/image.h"
 
 struct isal_zstream;  // isa-l/igzip_lib.h
 
@@ -39,6 +42,21 @@ struct PngImageView {
   int channels = 1;   // 1 grey, 3 RGB
   PngFilter filter = PngFilter::kSub;
 };
+
+// The view of a whole image: 8- or 16-bit grey, or sim::Rgb8 colour.
+template <typename T>
+PngImageView png_view_of(const sim::Image<T>& image, PngFilter filter) {
+  constexpr bool kColour = std::is_same_v<T, sim::Rgb8>;
+  PngImageView view;
+  view.pixels = reinterpret_cast<const uint8_t*>(image.data());
+  view.row_stride_bytes = sizeof(T) * static_cast<size_t>(image.width());
+  view.width = image.width();
+  view.height = image.height();
+  view.bit_depth = kColour ? 8 : 8 * static_cast<int>(sizeof(T));
+  view.channels = kColour ? 3 : 1;
+  view.filter = filter;
+  return view;
+}
 
 // Reusable encoder: owns the compressor state and scratch, so encoding allocates nothing once it
 // has seen the image size. One per thread.

@@ -46,14 +46,8 @@ void write_impl(const std::filesystem::path& path, const sim::Image<T>& image, i
       encoder->compression_level() != PngEncoder::effective_level(options.compression_level)) {
     encoder = std::make_unique<PngEncoder>(options.compression_level);
   }
-  PngImageView view;
-  view.pixels = reinterpret_cast<const uint8_t*>(image.data());
-  view.row_stride_bytes = sizeof(T) * static_cast<size_t>(image.width());
-  view.width = image.width();
-  view.height = image.height();
+  PngImageView view = png_view_of(image, options.filter);
   view.bit_depth = bit_depth;
-  view.channels = std::is_same_v<T, sim::Rgb8> ? 3 : 1;
-  view.filter = options.filter;
   const std::span<const uint8_t> bytes = encoder->encode(view);
 
   const std::filesystem::path tmp = temporary_sibling(path);

@@ -71,18 +71,6 @@ void BM_ApplyDepthModel(benchmark::State& state) {
 }
 BENCHMARK(BM_ApplyDepthModel)->Unit(benchmark::kMicrosecond);
 
-template <typename T>
-PngImageView view_of(const sim::Image<T>& image, PngFilter filter) {
-  PngImageView view;
-  view.pixels = reinterpret_cast<const uint8_t*>(image.data());
-  view.row_stride_bytes = sizeof(T) * static_cast<size_t>(image.width());
-  view.width = image.width();
-  view.height = image.height();
-  view.bit_depth = 8 * static_cast<int>(sizeof(T));
-  view.filter = filter;
-  return view;
-}
-
 // Arg: ISA-L level. Counter kB: mean bytes of the depth and label files of a frame.
 void BM_EncodeFrameImages(benchmark::State& state) {
   Frames& f = frames();
@@ -91,8 +79,8 @@ void BM_EncodeFrameImages(benchmark::State& state) {
   size_t label_bytes = 0;
   int i = 0;
   for (auto _ : state) {
-    depth_bytes += encoder.encode(view_of(f.finished[i].depth_mm, PngFilter::kNone)).size();
-    label_bytes += encoder.encode(view_of(f.finished[i].labels, PngFilter::kNone)).size();
+    depth_bytes += encoder.encode(png_view_of(f.finished[i].depth_mm, PngFilter::kNone)).size();
+    label_bytes += encoder.encode(png_view_of(f.finished[i].labels, PngFilter::kNone)).size();
     i = (i + 1) % kFrames;
   }
   const auto n = static_cast<double>(state.iterations());

@@ -30,13 +30,7 @@ const sim::DepthFrame& frame_of(const std::string& scene) {
 template <typename T>
 void encode(benchmark::State& state, const sim::Image<T>& image, PngFilter filter) {
   PngEncoder encoder(static_cast<int>(state.range(0)));
-  PngImageView view;
-  view.pixels = reinterpret_cast<const uint8_t*>(image.data());
-  view.row_stride_bytes = sizeof(T) * static_cast<size_t>(image.width());
-  view.width = image.width();
-  view.height = image.height();
-  view.bit_depth = 8 * static_cast<int>(sizeof(T));
-  view.filter = filter;
+  const PngImageView view = png_view_of(image, filter);
   size_t bytes = 0;
   for (auto _ : state) {
     bytes = encoder.encode(view).size();
