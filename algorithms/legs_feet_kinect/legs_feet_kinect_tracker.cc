@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "algorithms/tracker_registry.h"
+#include "sim/core/units.h"
 
 namespace gaitbench::algorithms::legs_feet_kinect {
 namespace {
@@ -75,7 +76,7 @@ void LegsFeetKinectTracker::measure_side(int s) {
     fit_cylinder(leg_pts, d.cylinder, params_.lm_max_iterations);
     grower_.grow_cylinder(grid_, s, leg_opt, leg_cells, leg_pts, d.cylinder);
     d.leg = d.cylinder.a > 0.0 && d.cylinder.a < 0.3 &&
-            d.cylinder.axis().z() >= std::cos(params_.max_leg_tilt_deg * M_PI / 180.0);
+            d.cylinder.axis().z() >= std::cos(sim::deg_to_rad(params_.max_leg_tilt_deg));
   }
   if (static_cast<int>(foot_cells.size()) >= params_.min_foot_cells) {
     d.plane = fit_plane(foot_pts);
@@ -149,7 +150,7 @@ void LegsFeetKinectTracker::filter_side(int s, double dt, Estimate& out) {
     const auto p = plane_pitch_along(d.plane, heading);
     d.foot_extent_m = extent_along(d.plane, heading, foot_points_[si]);
     // A plane far from the filtered foot axis took in the shank (the leg fit fails with it).
-    const double gate = params_.plane_pitch_gate_deg * M_PI / 180.0;
+    const double gate = sim::deg_to_rad(params_.plane_pitch_gate_deg);
     bool near = p && std::abs(*p - pitch) <= gate;
     if (p && !near && params_.plane_gate_measured && d.measured) {
       const Eigen::Vector3d m = d.measured->toe - d.measured->ankle;
@@ -168,12 +169,12 @@ void LegsFeetKinectTracker::filter_side(int s, double dt, Estimate& out) {
     }
   }
   last_pitch_[si] = pitch;
-  out.angles_rad.emplace_back(kElevation[s], pitch + offset_deg * M_PI / 180.0);
+  out.angles_rad.emplace_back(kElevation[s], pitch + sim::deg_to_rad(offset_deg));
   out.angles_rad.emplace_back(kBearing[s], std::atan2(axis.y(), axis.x()));
   const Eigen::Vector3d w = (leg - ankle).normalized();
   const double c = std::clamp(w.dot(axis.normalized()), -1.0, 1.0);
   out.angles_rad.emplace_back(
-      kAnkleAngle[s], M_PI / 2 - std::acos(c) + params_.ankle_angle_offset_deg * M_PI / 180.0);
+      kAnkleAngle[s], M_PI / 2 - std::acos(c) + sim::deg_to_rad(params_.ankle_angle_offset_deg));
   out.extras.add_point(kLegPoint[s], leg);
   GaitEventDetector& events = event_detectors_[si];
   for (int i = 0, n = events.add(out.stamp.seconds(), toe, ankle, measured); i < n; ++i) {
@@ -220,7 +221,7 @@ Estimate LegsFeetKinectTracker::process(const FrameSet& frames) {
     if (params_.joint_fit && L.leg && R.leg) {
       Cylinder cl = L.cylinder, cr = R.cylinder;
       fit_cylinder_pair(leg_points_[kLeft], leg_points_[kRight], cl, cr, params_.lm_max_iterations);
-      const double min_wz = std::cos(params_.max_leg_tilt_deg * M_PI / 180.0);
+      const double min_wz = std::cos(sim::deg_to_rad(params_.max_leg_tilt_deg));
       if (cl.a > 0.0 && cl.a < 0.3 && cl.axis().z() >= min_wz && cr.axis().z() >= min_wz) {
         L.cylinder = cl;
         R.cylinder = cr;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string_view>
 
+#include "sim/core/units.h"
+
 namespace gaitbench::algorithms::legs_feet_kinect {
 namespace {
 
@@ -33,8 +35,8 @@ void StandingCalibrator::add(const FrameSet& frames) {
   const Estimate e = tracker_.process(frames);
   for (const auto& [name, rad] : e.angles_rad) {
     const std::string_view n = name;
-    if (n.starts_with("foot_elevation_")) elevation_deg_.push_back(rad * 180.0 / M_PI);
-    if (n.starts_with("ankle_dorsiflexion_")) ankle_deg_.push_back(rad * 180.0 / M_PI);
+    if (n.starts_with("foot_elevation_")) elevation_deg_.push_back(sim::rad_to_deg(rad));
+    if (n.starts_with("ankle_dorsiflexion_")) ankle_deg_.push_back(sim::rad_to_deg(rad));
   }
   for (int s = 0; s < 2; ++s) {
     const SideDiagnostics& d = tracker_.diagnostics().side[static_cast<size_t>(s)];
@@ -43,7 +45,7 @@ void StandingCalibrator::add(const FrameSet& frames) {
         front_plane(d.plane, d.measured->foot_dir, tracker_.foot_points(s), forefoot_length_m_);
     if (!front) continue;
     if (const auto p = plane_pitch_along(*front, d.measured->foot_dir)) {
-      forefoot_deg_.push_back(*p * 180.0 / M_PI);
+      forefoot_deg_.push_back(sim::rad_to_deg(*p));
     }
   }
 }
