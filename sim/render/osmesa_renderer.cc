@@ -24,6 +24,7 @@
 
 #include "sim/core/errors.h"
 #include "sim/render/depth_linearise.h"
+#include "sim/render/flat_rectangle.h"
 #include "sim/render/gl_projection.h"
 #include "sim/render/mesh_clusters.h"
 #include "sim/render/mesh_components.h"
@@ -380,6 +381,7 @@ MeshHandle OsmesaRenderer::upload(const TriangleMesh& mesh) {
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   buffers.index_count = static_cast<int>(mesh.indices.size());
   buffers.closed = closed_and_oriented(mesh);
+  buffers.flat = find_flat_rectangle(mesh);
   if (n > 0) {
     Eigen::Vector3f lo = mesh.positions[0];
     Eigen::Vector3f hi = mesh.positions[0];
@@ -407,6 +409,8 @@ MeshHandle OsmesaRenderer::upload(const TriangleMesh& mesh) {
   if (component_cull_.size() < buffers.components.size()) {
     component_cull_.resize(buffers.components.size());
   }
+  if (buffers.flat)
+    flat_items_.reserve(flat_items_.capacity() + 1);  // one item per mesh, typically
   meshes_.push_back(std::move(buffers));
   return static_cast<MeshHandle>(meshes_.size() - 1);
 }
@@ -416,6 +420,11 @@ bool OsmesaRenderer::is_closed(MeshHandle mesh) const {
     throw InputError("OsmesaRenderer::is_closed: unknown mesh handle " + std::to_string(mesh));
   }
   return meshes_[static_cast<size_t>(mesh)].closed;
+}
+
+bool OsmesaRenderer::is_flat_rectangle(MeshHandle mesh) const {
+  is_closed(mesh);  // checks the handle
+  return meshes_[static_cast<size_t>(mesh)].flat.has_value();
 }
 
 size_t OsmesaRenderer::part_count(MeshHandle mesh) const {
@@ -551,11 +560,16 @@ void OsmesaRenderer::render(const RenderCamera& camera, std::span<const DrawItem
   bool culling = false;
   triangles_drawn_ = 0;
   triangles_drawn_culled_ = 0;
+  flat_items_.clear();
   for (const DrawItem& item : items) {
     const MeshBuffers& mesh = meshes_[static_cast<size_t>(item.mesh)];
     if (mesh.index_count == 0) continue;
     const Pose X_CM = X_CW * item.X_WM;
     if (options_.cull_outside_view && outside_view(X_CM, mesh, view)) continue;
+    if (options_.flat_rectangles_on_cpu && mesh.flat) {
+      flat_items_.emplace_back(&*mesh.flat, X_CM);  // after the read-back
+      continue;
+    }
     // Back faces: culled part by part (mesh_components.h), for the closed parts whose box, grown
     // by the near-plane rectangle's reach, excludes the camera; never for a mirroring transform.
     const bool may_cull = options_.cull_closed_meshes && X_CM.linear().determinant() > 0.0;
@@ -622,6 +636,10 @@ void OsmesaRenderer::render(const RenderCamera& camera, std::span<const DrawItem
   glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, out.depth.data());
   glReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_BYTE, out.labels.data());
   check_gl("render");
+  for (const auto& [rect, X_CM] : flat_items_) {
+    composite_flat_rectangle(*rect, X_CM, K, projection(2, 2), projection(2, 3), out.depth.data(),
+                             out.labels.data());
+  }
   // The matrix's z row as GL got it, so that the inverse undoes exactly what the shader computed.
   linearise_reverse_z(out.depth.data(), out.depth.size(), projection(2, 2), projection(2, 3));
 }

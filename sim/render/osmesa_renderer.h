@@ -27,11 +27,13 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "sim/render/flat_rectangle.h"
 #include "sim/render/mesh_clusters.h"
 #include "sim/render/mesh_components.h"
 #include "sim/render/renderer.h"
@@ -49,6 +51,11 @@ struct OsmesaRendererOptions {
   // clip every triangle of them; it saves their vertex work, e.g. the upper body seen by a Kinect
   // looking at the feet, or the floor behind it). Off draws every item whole.
   bool cull_outside_view = true;
+  // Draw meshes that tile a flat rectangle with one label (the floor; flat_rectangle.h) on the CPU
+  // into the read-back depth buffer instead of through llvmpipe: the same images to float
+  // rounding, and a third fewer instructions on the reference Kinect scene, where the floor
+  // covers most pixels. Off rasterises them like any mesh.
+  bool flat_rectangles_on_cpu = true;
 };
 
 class OsmesaRenderer final : public Renderer {
@@ -82,6 +89,11 @@ class OsmesaRenderer final : public Renderer {
   size_t triangles_drawn() const { return triangles_drawn_; }
   // Of those, the ones drawn with back faces culled.
   size_t triangles_drawn_culled() const { return triangles_drawn_culled_; }
+  // Items the last render() drew as flat rectangles on the CPU (not counted above).
+  size_t rectangles_drawn() const { return flat_items_.size(); }
+  // Whether upload() found the mesh a flat rectangle (drawn on the CPU when the option is on).
+  // Throws InputError for an unknown handle.
+  bool is_flat_rectangle(MeshHandle mesh) const;
 
  private:
   struct MeshBuffers {
@@ -95,6 +107,7 @@ class OsmesaRenderer final : public Renderer {
     std::vector<MeshComponent> components;  // connected parts, each closed or not
     // Contiguous index ranges, spatially compact, each within one component (its `group`).
     std::vector<MeshCluster> clusters;
+    std::optional<FlatRectangle> flat;  // the rectangle the mesh tiles, if it is one
   };
   // One framebuffer per resolution seen, so sensors of different sizes can share the renderer
   // without re-creating attachments every frame.
@@ -133,6 +146,8 @@ class OsmesaRenderer final : public Renderer {
   };
   DrawRanges ranges_[2];
   std::vector<uint8_t> component_cull_;
+  // The items drawn as flat rectangles, with their pose in the camera frame: reused every frame.
+  std::vector<std::pair<const FlatRectangle*, Pose>> flat_items_;
   uint64_t frame_ = 0;
   size_t triangles_drawn_ = 0;
   size_t triangles_drawn_culled_ = 0;

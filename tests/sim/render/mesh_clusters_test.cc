@@ -82,9 +82,13 @@ TEST(MeshClustersTest, SmallMeshIsOneClusterInItsOriginalOrder) {
 // the floor and the capsule are cut by every side of the view: the renderer that skips clusters
 // outside the view gives the same bytes as one that draws every triangle, and draws few of them.
 TEST(MeshClustersTest, SkippingClustersOutsideTheViewChangesNoPixel) {
-  OsmesaRendererOptions draw_all_options;
+  // The floor is rasterised here (not drawn on the CPU as a flat rectangle): its clusters are
+  // what is skipped.
+  OsmesaRendererOptions skipping_options;
+  skipping_options.flat_rectangles_on_cpu = false;
+  OsmesaRendererOptions draw_all_options = skipping_options;
   draw_all_options.cull_outside_view = false;
-  OsmesaRenderer skipping;
+  OsmesaRenderer skipping(skipping_options);
   OsmesaRenderer draw_all(draw_all_options);
   const TriangleMesh floor = make_quad(40.0, 40.0, label::kFloor, 40);
   const TriangleMesh leg = make_tapered_capsule(0.8, 0.07, 0.05, label::kFirstSegment, 32, 8);
