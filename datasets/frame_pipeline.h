@@ -28,9 +28,11 @@ namespace gaitbench::datasets {
 // Measured on the reference scene (rollator_kinect_feet, 2 cores; CPU by perf sampling): with the
 // main thread rendering only, the total CPU bounds the rate, and one or two workers cost the same;
 // two take up an uneven load (two Kinects in a scene, a frame slower than the next). llvmpipe's
-// own rasteriser threads are best left at Mesa's default, one per core: LP_NUM_THREADS=0 (render
-// on the main thread) took 50 % more CPU for rendering, 1 as much as 2 but twice the wall time
-// per render on the main thread's critical path.
+// own rasteriser threads are best left at Mesa's default, one per core: LP_NUM_THREADS 0 (render
+// on the main thread) and 2 execute the same instructions per render (callgrind: 24.0M for 0,
+// 3.6M main + 20.5M rasterisers for 2), and 0, 1, 2 cost the same CPU within the machine's noise
+// (generate: 1.67, 1.68, 1.60 s user+sys), but 0 and 1 put all or most of the render on the main
+// thread's critical path.
 int pipeline_workers(int threads);
 
 class FramePipeline {

@@ -8,6 +8,9 @@
 // R32F depth attachment, whole-mesh culling and whole-item skipping; 2.3 ms with the reversed-z
 // depth buffer, cluster skipping and per-part culling (callgrind: 38.3M -> 24.7M instructions).
 // LP_NUM_THREADS 1 or 2 cost the same CPU or up to 15 % more (cross-thread hand-offs).
+// The floor drawn on the CPU as a flat rectangle (flat_rectangle.h): 1.93 -> 1.45 ms (best of 2 x
+// 3, interleaved, loaded machine); callgrind 23.95M -> 16.47M instructions a frame, the same total
+// with LP_NUM_THREADS=2 (4.6M on this thread, 11.8M on the two rasteriser threads).
 
 #include <benchmark/benchmark.h>
 

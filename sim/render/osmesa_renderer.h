@@ -24,6 +24,14 @@
 // along every ray is a front face). Open parts are always drawn two-sided. Per part rather than per
 // mesh matters for the rollator: one mesh of closed tubes with the camera mounted on it, where
 // culling the tubes away from the camera took a quarter of the reference Kinect render.
+//
+// Meshes that tile a flat rectangle with one label (the floor) are not rasterised: after the
+// read-back, the CPU writes their depth and label into the window-depth image where they are
+// nearest (flat_rectangle.h), row intervals in closed form. The floor covers three quarters of the
+// reference Kinect render, and its fragments were a third of llvmpipe's instructions there
+// (callgrind, LP_NUM_THREADS=0: 23.95M -> 16.47M a frame). The CPU's depth is the nearer to the
+// exact plane (1.2e-7 relative against llvmpipe's 3.5e-6); labels differ only where a pixel
+// centre lies within llvmpipe's 1/256 px vertex snapping of the rectangle's edge.
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -18,7 +18,8 @@ Pose object_pose(const SceneObject& object, const MotionState& state) {
 
 World::World(const WorldParams& params, const BodyModel* body) {
   if (params.floor) {
-    // Tiles of about a metre keep every triangle small for the rasteriser.
+    // Tiles of about a metre keep every triangle small for a rasteriser and let it skip those out
+    // of view; the OSMesa renderer draws this flat rectangle on the CPU instead (flat_rectangle.h).
     const double length = params.floor_max_x_m - params.floor_min_x_m;
     const double width = 2.0 * params.floor_half_width_m;
     SceneObject floor{"floor",
