@@ -64,10 +64,11 @@ GAITBENCH_SIMD_INLINE void warp_block(const float* __restrict z, int u0, float s
     x[i] = static_cast<float>(u0 + i) - shift * qi;
   }
 }
+// The same for the row's last pixels, fewer than a block (the same q as in a block).
 GAITBENCH_SIMD_INLINE void warp_tail(const float* z, int u0, int count, float shift, float* q,
                                      float* x) {
   for (int i = 0; i < count; ++i) {
-    q[i] = z[i] > 0.0f ? 1.0f / z[i] : 0.0f;
+    q[i] = masked(z[i], 1.0f / (z[i] + kTiny));
     x[i] = static_cast<float>(u0 + i) - shift * q[i];
   }
 }
@@ -185,6 +186,27 @@ GAITBENCH_SIMD_CLONES void warp_to_projector(const DepthImageF& camera_depth_m,
         u += kBlock;
         reach = x[u - 1];
         prev_linked = linked_pair[u - 2] != 0;
+        continue;
+      }
+      // Inside a fold (a tenth of the reference scene's pixels, most of what is not skipped): a
+      // surface stepping right, still left of the reach. The reach stays, `until` stays past it,
+      // and each pair fills the columns it spans, as the general step below would.
+      if ((x[u] < reach) & (right_pair[u - 1] != 0) & (linked_pair[u - 1] != 0)) {
+        until = std::max(until, reach + 1.0f);
+        do {
+          const float x0 = x[u - 1];
+          const float x1 = x[u];
+          const float q0 = q[u - 1];
+          const float dx = x1 - x0;
+          const float slope = std::abs(dx) > 1e-6f ? (q[u] - q0) / dx : 0.0f;
+          const float hi = std::min(x1, last);
+          for (int j = ceil_int(std::max(x0, 0.0f)); static_cast<float>(j) <= hi; ++j) {
+            p_row[j] = std::min(p_row[j], 1.0f / (q0 + slope * (static_cast<float>(j) - x0)));
+          }
+          ++u;
+        } while (u < camera_width &&
+                 (x[u] < reach) & (right_pair[u - 1] != 0) & (linked_pair[u - 1] != 0));
+        prev_linked = true;
         continue;
       }
       const float qu = q[u];

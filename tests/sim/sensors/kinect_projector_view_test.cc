@@ -5,9 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <vector>
 
 #include "sim/core/errors.h"
+#include "sim/core/random.h"
 
 namespace gaitbench::sim {
 namespace {
@@ -32,6 +36,85 @@ DepthImageF camera_view(float wall_m, float box_m, int first, int last) {
 }
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+// The header's algorithm pixel by pixel, with none of the implementation's block passes and fast
+// paths, in the same float arithmetic (so the two agree to the bit).
+DepthImageF reference_warp(const DepthImageF& camera, const ProjectorWarpParams& params) {
+  const int camera_width = camera.width();
+  const int width = params.width_px > 0 ? params.width_px : camera_width;
+  const auto shift = static_cast<float>(params.fx_px * params.baseline_m);
+  const float connect = static_cast<float>(params.connect_px) / shift;
+  const auto last = static_cast<float>(width - 1);
+  DepthImageF projector(width, camera.height(), kInfinity);
+  std::vector<float> q(static_cast<size_t>(camera_width));
+  std::vector<float> x(q.size());
+  for (int v = 0; v < camera.height(); ++v) {
+    for (int u = 0; u < camera_width; ++u) {
+      const float z = camera.at(u, v);
+      q[u] = z > 0.0f ? 1.0f / (z + 1e-6f) : 0.0f;
+      x[u] = static_cast<float>(u) - shift * q[u];
+    }
+    const auto fill_own_column = [&](int p) {
+      // Rounded as the implementation does, through x + 4096 in float (within 1/2048 px of the
+      // nearest column).
+      const int own = static_cast<int>(x[p] + 0.5f + 4096.0f) - 4096;
+      if (own >= 0 && own < width)
+        projector.at(own, v) = std::min(projector.at(own, v), 1.0f / q[p]);
+    };
+    float reach = -kInfinity;  // farthest column mapped so far
+    float until = -kInfinity;  // columns below this are written
+    bool prev_linked = false;
+    if (q[0] > 0.0f) reach = x[0];
+    for (int u = 1; u < camera_width; ++u) {
+      if (q[u] > 0.0f) {
+        if (x[u] < reach) until = std::max(until, reach + 1.0f);
+        reach = std::max(reach, x[u]);
+      }
+      const int p = u - 1;
+      const bool linked = q[p] > 0.0f && q[u] > 0.0f && std::abs(q[u] - q[p]) <= connect;
+      if (linked) {
+        const float lo = std::min(x[p], x[u]);
+        if (lo < until) {
+          const float hi = std::min(std::max(x[p], x[u]), last);
+          const float dx = x[u] - x[p];
+          const float slope = std::abs(dx) > 1e-6f ? (q[u] - q[p]) / dx : 0.0f;
+          for (int j = static_cast<int>(std::ceil(std::max(lo, 0.0f))); static_cast<float>(j) <= hi;
+               ++j) {
+            projector.at(j, v) = std::min(projector.at(j, v),
+                                          1.0f / (q[p] + slope * (static_cast<float>(j) - x[p])));
+          }
+        }
+      } else if (!prev_linked && q[p] > 0.0f && x[p] < until) {
+        fill_own_column(p);
+      }
+      prev_linked = linked;
+    }
+    const int end = camera_width - 1;
+    if (!prev_linked && q[end] > 0.0f && x[end] < until) fill_own_column(end);
+  }
+  return projector;
+}
+
+// Rows of random surfaces: runs of planes (inverse depth affine in u) at random depths, gaps where
+// nothing is hit, and single pixels, so that folds of every kind occur.
+DepthImageF random_rows(int width, int height, uint64_t seed) {
+  RandomStream rng(seed, "kinect_projector_view_test", 0);
+  DepthImageF depth(width, height, 0.0f);
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width;) {
+      const int run = 1 + static_cast<int>(rng.uniform(0.0, 60.0));
+      const double kind = rng.uniform();
+      const double q0 = 1.0 / rng.uniform(0.4, 4.0);
+      const double slope = rng.uniform(-0.004, 0.004);
+      for (int i = 0; i < run && u < width; ++i, ++u) {
+        if (kind < 0.1) continue;  // nothing hit
+        const double q = kind < 0.2 ? 1.0 / rng.uniform(0.4, 4.0) : q0 + slope * i;
+        depth.at(u, v) = q > 0.2 ? static_cast<float>(1.0 / q) : 0.0f;
+      }
+    }
+  }
+  return depth;
+}
 
 TEST(KinectProjectorViewTest, NothingShadowsASurfaceThatDoesNotFoldBack) {
   const DepthImageF camera = camera_view(2.0f, 0.0f, 0, 0);
@@ -117,6 +200,29 @@ TEST(KinectProjectorViewTest, CopiesTheSensorColumnsOfAWiderCameraImage) {
     box_seen = box_seen || alone.data()[i] < 1.5f;
   }
   EXPECT_TRUE(box_seen);
+}
+
+TEST(KinectProjectorViewTest, MatchesThePixelByPixelAlgorithmOnRandomSurfaces) {
+  // A camera image wider than the projector's, with a width that is no multiple of the block
+  // passes' widths, and the Kinect's own shift.
+  const DepthImageF camera = random_rows(kWidth + 125, 200, 7);
+  ProjectorWarpParams params = warp_params();
+  params.width_px = kWidth;
+  const DepthImageF expected = reference_warp(camera, params);
+  ProjectorWarpScratch scratch;
+  DepthImageF projector;
+  warp_to_projector(camera, params, scratch, projector);
+  ASSERT_EQ(projector.width(), expected.width());
+  ASSERT_EQ(projector.height(), expected.height());
+  int written = 0;
+  for (int v = 0; v < expected.height(); ++v) {
+    for (int j = 0; j < expected.width(); ++j) {
+      ASSERT_EQ(projector.at(j, v), expected.at(j, v)) << j << "," << v;
+      written += expected.at(j, v) != kInfinity;
+    }
+  }
+  // Folds are common in such rows: the comparison covers many written columns.
+  EXPECT_GT(written, expected.width() * expected.height() / 20);
 }
 
 TEST(KinectProjectorViewTest, RejectsBadParams) {
