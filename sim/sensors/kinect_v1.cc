@@ -61,25 +61,11 @@ std::vector<float> normal_quantiles(int bits) {
   return out;
 }
 
-// dst |= src moved by s bits (bit q of src lands on bit q + s), rows of `words` 64-bit words.
-GAITBENCH_KINECT_INLINE void or_shifted(const uint64_t* src, uint64_t* dst, int words, int s) {
-  if (s >= 0) {
-    const int ws = s / 64;
-    const int bs = s % 64;
-    for (int i = words - 1; i >= ws; --i) {
-      uint64_t value = src[i - ws] << bs;
-      if (bs != 0 && i - ws - 1 >= 0) value |= src[i - ws - 1] >> (64 - bs);
-      dst[i] |= value;
-    }
-  } else {
-    const int ws = -s / 64;
-    const int bs = -s % 64;
-    for (int i = 0; i + ws < words; ++i) {
-      uint64_t value = src[i + ws] >> bs;
-      if (bs != 0 && i + ws + 1 < words) value |= src[i + ws + 1] << (64 - bs);
-      dst[i] |= value;
-    }
-  }
+// The 64 bits of a bit row from bit 64 (w + ws) + bs on (0 <= bs < 64), word w of the row moved
+// down by 64 ws + bs bits; the caller keeps w + ws + 1 inside the row.
+GAITBENCH_KINECT_INLINE uint64_t bits_from(const uint64_t* row, int w, int ws, int bs) {
+  // (The high word shifted in two steps: by 64 - bs would be undefined for bs = 0.)
+  return (row[w + ws] >> bs) | ((row[w + ws + 1] << 1) << (63 - bs));
 }
 
 void require(bool ok, const char* field, const std::string& rule) {
@@ -94,6 +80,7 @@ void require(bool ok, const char* field, const std::string& rule) {
 // negative, and select by integer masks (0 or -1). The file is built at -O3 with gathers enabled
 // (sim/sensors/CMakeLists.txt), which changes how, not what, they compute.
 constexpr int kChunk = 64;
+constexpr int kMaxWords = 640 / kChunk;  // bit words of a row: validate() allows 640 or 320 wide
 constexpr int kRowBlock = 16;  // rows of disparity computed before their angles (in L1 and L2)
 
 constexpr float kTiny = 1e-6f;  // guards divisions; far below any depth or disparity of interest
@@ -745,27 +732,71 @@ namespace {
 
 // Dilates bit rows: dst row v gets src rows v + v_lo .. v + v_hi (clamped to the image), each
 // moved by u_lo .. u_hi bits (bit q of a source lands on q - s for s in [u_lo, u_hi], so that
-// pixel p collects pixels p + u_lo .. p + u_hi). `scratch` holds the horizontal pass.
+// pixel p collects pixels p + u_lo .. p + u_hi). `scratch` holds the horizontal pass. Both passes
+// double the span they cover at each step (ORs of 1, 2, 4, ... neighbours: 4 steps for a 9-wide
+// window instead of 9), the same bits as OR-ing every neighbour.
 GAITBENCH_KINECT_CLONES void dilate(const std::vector<uint64_t>& src,
                                     std::vector<uint64_t>& scratch, std::vector<uint64_t>& dst,
                                     int words, int height, int u_lo, int u_hi, int v_lo, int v_hi) {
   const auto row = [words](auto& bits, int v) {
     return bits.data() + static_cast<size_t>(v) * static_cast<size_t>(words);
   };
+  // Along u, in a copy of the row with kMaxWords zero words either side, so that no bit the
+  // result needs is lost before the last move (shifts beyond the row's width give nothing).
+  const int width = 64 * words;
+  u_lo = std::max(u_lo, -width);
+  u_hi = std::min(u_hi, width);
+  constexpr int kPadded = 3 * kMaxWords;
+  // (Zero words beyond the padded row for the reads of the largest moves, 2 kMaxWords words.)
+  std::array<uint64_t, kPadded + 2 * kMaxWords + 1> wide{};
+  // Words of `wide` the result depends on: from the first one read to the last source bit.
+  const int w_lo = (64 * kMaxWords + u_lo) / 64;
+  const int w_hi = std::min(kPadded, (64 * kMaxWords + width + u_hi) / 64 + 1);
   std::fill(scratch.begin(), scratch.end(), 0);
-  for (int v = 0; v < height; ++v) {
+  for (int v = 0; v < height && u_lo <= u_hi; ++v) {
     const uint64_t* s = row(src, v);
     bool any = false;
     for (int w = 0; w < words; ++w) any = any || s[w] != 0;
     if (!any) continue;
-    for (int shift = -u_hi; shift <= -u_lo; ++shift) or_shifted(s, row(scratch, v), words, shift);
+    std::fill_n(wide.begin(), kPadded, 0);
+    std::copy_n(s, words, wide.data() + kMaxWords);
+    // wide bit j = OR of the row's bits j .. j + covered - 1 (ascending w reads words not yet
+    // updated).
+    for (int covered = 1; covered < u_hi - u_lo + 1;) {
+      const int step = std::min(covered, u_hi - u_lo + 1 - covered);
+      for (int w = w_lo; w < w_hi; ++w) wide[w] |= bits_from(wide.data(), w, step / 64, step % 64);
+      covered += step;
+    }
+    const int first_bit = 64 * kMaxWords + u_lo;  // >= 0: u_lo >= -width
+    uint64_t* out = row(scratch, v);
+    for (int w = 0; w < words; ++w) {
+      out[w] = bits_from(wide.data(), w, first_bit / 64, first_bit % 64);
+    }
   }
-  for (int v = 0; v < height; ++v) {
+  // Along v: the rows whose window starts above the image directly, then the others from
+  // scratch row r = OR of rows r .. r + n - 1 (rows beyond the image give nothing).
+  const int n = v_hi - v_lo + 1;
+  const int first = std::clamp(-v_lo, 0, height);
+  for (int v = 0; v < first; ++v) {
     uint64_t* d = row(dst, v);
-    for (int r = std::max(0, v + v_lo); r <= std::min(height - 1, v + v_hi); ++r) {
+    for (int r = 0; r <= std::min(height - 1, v + v_hi); ++r) {
       const uint64_t* s = row(scratch, r);
       for (int w = 0; w < words; ++w) d[w] |= s[w];
     }
+  }
+  for (int covered = 1; covered < n;) {
+    const int step = std::min(covered, n - covered);
+    for (int r = 0; r + step < height; ++r) {
+      uint64_t* s = row(scratch, r);
+      const uint64_t* t = row(scratch, r + step);
+      for (int w = 0; w < words; ++w) s[w] |= t[w];
+    }
+    covered += step;
+  }
+  for (int v = first; v < height && v + v_lo < height && n > 0; ++v) {
+    uint64_t* d = row(dst, v);
+    const uint64_t* s = row(scratch, v + v_lo);
+    for (int w = 0; w < words; ++w) d[w] |= s[w];
   }
 }
 
