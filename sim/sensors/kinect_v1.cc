@@ -142,10 +142,14 @@ GAITBENCH_KINECT_INLINE uint64_t pack_flags(const uint8_t* flags, int bit = 0) {
   return word;
 }
 
-// The masks (-1 or 0) of the kGroup bits of `group`, bit i into shift[i].
-constexpr int kGroup = 16;
-GAITBENCH_KINECT_INLINE void unpack_masks(uint32_t group, int32_t* __restrict shift) {
-  for (int i = 0; i < kGroup; ++i) shift[i] = mask_if((group & (1u << i)) != 0);
+constexpr int kGroup = 16;  // pixels of a lateral group
+
+// Table indices widened to 32 bits in a loop of their own: GCC gathers with 32-bit indices, but
+// looks up one element at a time with 8- or 16-bit ones (171 instructions instead of 46 for 64
+// floats in the AVX2 clone).
+template <int kCount, typename T>
+GAITBENCH_KINECT_INLINE void widen(const T* __restrict in, int32_t* __restrict out) {
+  for (int i = 0; i < kCount; ++i) out[i] = in[i];
 }
 
 // Random words to bytes, byte i from bits 8 (i % 4) of word i / 4, whatever the platform.
@@ -214,30 +218,35 @@ struct Tables {
   int32_t max_bits;
 };
 
-// Lateral noise for a group of kGroup pixels from u0: each pixel with its `shift` mask set reads
+// Lateral noise for a group of kGroup pixels from u0: each pixel i with bit i of `shift` set reads
 // the disparity around row `d_row` (padded, so the largest shift needs no bounds check) at its
 // shifted position, bilinear where the four neighbours are valid and within the jump threshold of
 // each other, nearest otherwise; the others keep their own. One random block (128 bits) serves a
 // group: 4 bits for u, 4 for v, a pixel.
-// Rows with at least this many groups to shift draw all their lateral blocks at once: cheaper
-// than block by block from about a fifth of a row's 40 groups (RandomStream::fill's lanes).
-constexpr int kBulkGroups = 8;
+// A row draws the lateral blocks from its first to its last group to shift at once when at least
+// one in kBulkShare of them is used: cheaper than block by block from about a fifth
+// (RandomStream::fill's lanes).
+constexpr int kBulkShare = 5;
 
 GAITBENCH_KINECT_INLINE void shift_group(const Tables& t, const float* __restrict d_row, int u0,
-                                         const int32_t* shift, const uint16_t* __restrict codes,
+                                         uint32_t shift, const uint16_t* __restrict codes,
                                          const uint8_t* __restrict bits, float* __restrict d) {
   const float* __restrict lateral_of_code = t.lateral_of_code;
   const float* __restrict normal4 = t.normal4;
   const int stride = t.stride;
   const auto stride_f = static_cast<float>(stride);
   const int32_t jump_bits = bits_of(t.jump);
+  int32_t code[kGroup];
+  int32_t bit[kGroup];
+  widen<kGroup>(codes, code);
+  widen<kGroup>(bits, bit);
   float sigma[kGroup];
   float du[kGroup];
   float dv[kGroup];
-  for (int i = 0; i < kGroup; ++i) sigma[i] = lateral_of_code[codes[i]];
+  for (int i = 0; i < kGroup; ++i) sigma[i] = lateral_of_code[code[i]];
   for (int i = 0; i < kGroup; ++i) {
-    du[i] = normal4[bits[i] & 15u];
-    dv[i] = normal4[bits[i] >> 4];
+    du[i] = normal4[bit[i] & 15];
+    dv[i] = normal4[bit[i] >> 4];
   }
   for (int i = 0; i < kGroup; ++i) {
     const float x = static_cast<float>(u0 + i) + sigma[i] * du[i];
@@ -263,7 +272,8 @@ GAITBENCH_KINECT_INLINE void shift_group(const Tables& t, const float* __restric
     const int32_t left = mask_less(fx, 0.5f);
     const float nearest =
         select(mask_less(fy, 0.5f), select(left, p00, p01), select(left, p10, p11));
-    d[i] = select(shift[i], select(smooth, bilinear, nearest), d_row[u0 + i]);
+    const int32_t shifted = mask_if(((shift >> i) & 1u) != 0);
+    d[i] = select(shifted, select(smooth, bilinear, nearest), d_row[u0 + i]);
   }
 }
 
@@ -275,8 +285,10 @@ GAITBENCH_KINECT_INLINE void axial_chunk(const Tables& t, const uint16_t* __rest
   const float* __restrict sigma_of_step = t.sigma_of_step;
   const float* __restrict normal8 = t.normal8;
   const int last = t.last_step;
+  int32_t index[kChunk];
+  widen<kChunk>(bits, index);
   float noise[kChunk];
-  for (int i = 0; i < kChunk; ++i) noise[i] = normal8[bits[i]];
+  for (int i = 0; i < kChunk; ++i) noise[i] = normal8[index[i]];
   if (!steep) {
     for (int i = 0; i < kChunk; ++i) {
       const int k = std::min(static_cast<int>(d[i] * t.steps + 0.5f), last);
@@ -286,21 +298,57 @@ GAITBENCH_KINECT_INLINE void axial_chunk(const Tables& t, const uint16_t* __rest
   }
   const float* __restrict angle_of_step = t.angle_of_step;
   const float* __restrict axial_angle_of_code = t.axial_angle_of_code;
+  widen<kChunk>(codes, index);
   float angle[kChunk];
-  for (int i = 0; i < kChunk; ++i) angle[i] = axial_angle_of_code[codes[i]];
+  for (int i = 0; i < kChunk; ++i) angle[i] = axial_angle_of_code[index[i]];
   for (int i = 0; i < kChunk; ++i) {
     const int k = std::min(static_cast<int>(d[i] * t.steps + 0.5f), last);
     d[i] += (sigma_of_step[k] + angle[i] * angle_of_step[k]) * noise[i];
   }
 }
 
-// Quantised disparity index of a chunk (0: no reading, valid disparity outside the tables or a
-// negative one after noise).
+// Quantised disparity index of a disparity (0: no reading, valid disparity outside the tables or
+// a negative one after noise).
+GAITBENCH_KINECT_INLINE int32_t quantised_step(const Tables& t, float d) {
+  const int index = static_cast<int>(d * t.steps + 0.5f);  // towards 0: negatives give 0
+  return select_int(mask_if(index >= 1) & mask_if(index <= t.last_step), index, 0);
+}
+
+// Quantisation of a chunk, into mm | raw << 16.
 GAITBENCH_KINECT_INLINE void quantise_chunk(const Tables& t, const float* __restrict d,
-                                            int32_t* __restrict k) {
+                                            uint32_t* __restrict both) {
+  const uint32_t* __restrict out_of_step = t.out_of_step;
+  int32_t k[kChunk];
+  for (int i = 0; i < kChunk; ++i) k[i] = quantised_step(t, d[i]);
+  for (int i = 0; i < kChunk; ++i) both[i] = out_of_step[k[i]];
+}
+
+// Axial noise and quantisation of a chunk in one pass, into mm | raw << 16: the operations of
+// axial_chunk and then quantise_chunk, without storing the noisy disparity in between; kSteep as
+// `steep` there.
+template <bool kSteep>
+GAITBENCH_KINECT_INLINE void axial_quantise_chunk(const Tables& t, const uint16_t* __restrict codes,
+                                                  const uint8_t* __restrict bits,
+                                                  const float* __restrict d,
+                                                  uint32_t* __restrict both) {
+  const float* __restrict sigma_of_step = t.sigma_of_step;
+  const float* __restrict angle_of_step = t.angle_of_step;
+  const uint32_t* __restrict out_of_step = t.out_of_step;
+  const int last = t.last_step;
+  int32_t index[kChunk];
+  widen<kChunk>(bits, index);
+  float noise[kChunk];
+  for (int i = 0; i < kChunk; ++i) noise[i] = t.normal8[index[i]];
+  float angle[kChunk];
+  if constexpr (kSteep) {
+    widen<kChunk>(codes, index);
+    for (int i = 0; i < kChunk; ++i) angle[i] = t.axial_angle_of_code[index[i]];
+  }
   for (int i = 0; i < kChunk; ++i) {
-    const int index = static_cast<int>(d[i] * t.steps + 0.5f);  // towards 0: negatives give 0
-    k[i] = select_int(mask_if(index >= 1) & mask_if(index <= t.last_step), index, 0);
+    const int k = std::min(static_cast<int>(d[i] * t.steps + 0.5f), last);
+    float sigma = sigma_of_step[k];
+    if constexpr (kSteep) sigma = sigma + angle[i] * angle_of_step[k];
+    both[i] = out_of_step[quantised_step(t, d[i] + sigma * noise[i])];
   }
 }
 
@@ -920,21 +968,30 @@ GAITBENCH_KINECT_CLONES void KinectV1::resample_and_quantise(const DepthImageF& 
       bytes_of_words(state.axial_words_.data(), state.axial_words_.size(),
                      state.axial_bits_.data());
     }
-    // The lateral blocks of a row follow each other: with many groups to shift, draw them all at
-    // once (the same words as group by group).
+    // The lateral blocks of a row follow each other: with many groups to shift, draw those from
+    // the first to the last at once (the same words as group by group).
     const uint32_t* row_lateral = nullptr;
     if (lateral) {
       const uint64_t* edge =
           state.edge_.data() + static_cast<size_t>(v) * static_cast<size_t>(words);
       int groups = 0;
+      int first = -1;
+      int last = -1;
       for (int w = 0; w < words; ++w) {
-        for (int g = 0; g < kChunk / kGroup; ++g)
-          groups += ((edge[w] >> (kGroup * g)) & 0xFFFFu) != 0;
+        for (int g = 0; g < kChunk / kGroup; ++g) {
+          if (((edge[w] >> (kGroup * g)) & 0xFFFFu) == 0) continue;
+          ++groups;
+          last = (kChunk / kGroup) * w + g;
+          if (first < 0) first = last;
+        }
       }
-      if (groups >= kBulkGroups) {
-        rng.seek(kLateralBlock + static_cast<uint64_t>(kChunk / kGroup) * static_cast<uint64_t>(v) *
-                                     static_cast<uint64_t>(words));
-        rng.fill(state.lateral_words_.data(), state.lateral_words_.size());
+      if (groups > 1 && kBulkShare * groups >= last - first + 1) {
+        rng.seek(kLateralBlock +
+                 static_cast<uint64_t>(kChunk / kGroup) * static_cast<uint64_t>(v) *
+                     static_cast<uint64_t>(words) +
+                 static_cast<uint64_t>(first));
+        rng.fill(state.lateral_words_.data() + 4 * first,
+                 4 * static_cast<size_t>(last - first + 1));
         row_lateral = state.lateral_words_.data();
         next_block = ~uint64_t{0};
       }
@@ -963,38 +1020,42 @@ GAITBENCH_KINECT_CLONES void KinectV1::resample_and_quantise(const DepthImageF& 
         }
         uint8_t lateral_bits[kGroup];
         bytes_of_words(lateral_words, 4, lateral_bits);
-        int32_t shift[kGroup];
-        unpack_masks(static_cast<uint32_t>(group), shift);
         const int g0 = u0 + kGroup * g;
-        shift_group(t, d_row, g0, shift, codes + g0, lateral_bits, d + kGroup * g);
+        shift_group(t, d_row, g0, static_cast<uint32_t>(group), codes + g0, lateral_bits,
+                    d + kGroup * g);
       }
-      if (axial) axial_chunk(t, codes + u0, state.axial_bits_.data() + u0, state.steep_[word], d);
       uint16_t* __restrict o = out + u0;
-      if (!quantise && !axial && !lateral) {
-        // Only shadows and the window: the clean depth where they leave a reading.
-        const float* __restrict z = camera.row(v) + u0;
-        for (int i = 0; i < kChunk; ++i) {
-          o[i] = static_cast<uint16_t>(
-              select_int(mask_positive(d[i]), clean_mm(z[i], t.min_bits, t.max_bits), 0));
-        }
-      } else if (!quantise) {
-        for (int i = 0; i < kChunk; ++i) {
-          const int32_t mm = clean_mm(t.fb / std::max(d[i], kTiny), t.min_bits, t.max_bits);
-          o[i] = static_cast<uint16_t>(select_int(mask_positive(d[i]), mm, 0));
-        }
-      } else {
-        int32_t k[kChunk];
-        quantise_chunk(t, d, k);
+      if (quantise) {
         // One look-up for both outputs.
-        const uint32_t* __restrict out_of_step = t.out_of_step;
         uint32_t both[kChunk];
-        for (int i = 0; i < kChunk; ++i) both[i] = out_of_step[k[i]];
+        const uint8_t* bits = state.axial_bits_.data() + u0;
+        if (!axial) {
+          quantise_chunk(t, d, both);
+        } else if (state.steep_[word] != 0) {
+          axial_quantise_chunk<true>(t, codes + u0, bits, d, both);
+        } else {
+          axial_quantise_chunk<false>(t, codes + u0, bits, d, both);
+        }
         for (int i = 0; i < kChunk; ++i) o[i] = static_cast<uint16_t>(both[i]);
         if (raw_out != nullptr) {
           uint16_t* __restrict r = raw_out + u0;
           for (int i = 0; i < kChunk; ++i) r[i] = static_cast<uint16_t>(both[i] >> 16);
         }
         continue;
+      }
+      if (axial) axial_chunk(t, codes + u0, state.axial_bits_.data() + u0, state.steep_[word], d);
+      if (!axial && !lateral) {
+        // Only shadows and the window: the clean depth where they leave a reading.
+        const float* __restrict z = camera.row(v) + u0;
+        for (int i = 0; i < kChunk; ++i) {
+          o[i] = static_cast<uint16_t>(
+              select_int(mask_positive(d[i]), clean_mm(z[i], t.min_bits, t.max_bits), 0));
+        }
+      } else {
+        for (int i = 0; i < kChunk; ++i) {
+          const int32_t mm = clean_mm(t.fb / std::max(d[i], kTiny), t.min_bits, t.max_bits);
+          o[i] = static_cast<uint16_t>(select_int(mask_positive(d[i]), mm, 0));
+        }
       }
       if (raw_out != nullptr) {
         for (int i = 0; i < kChunk; ++i) raw_out[u0 + i] = raw_of_mm_[o[i]];
