@@ -204,7 +204,7 @@ GAITBENCH_KINECT_INLINE void pair_max_chunk(const float* __restrict p, int left,
 struct Tables {
   const float* lateral_of_code;
   const float* axial_angle_of_code;
-  const float* normal4;
+  const uint64_t* normal4_pairs;  // 8 random bits -> the two 4-bit quantiles, u low, v high
   const float* normal8;
   const float* sigma_of_step;
   const float* angle_of_step;
@@ -217,6 +217,20 @@ struct Tables {
   int32_t min_bits;             // of the range's limits, m
   int32_t max_bits;
 };
+
+// Two neighbouring floats by one 64-bit load: in a vectorised loop one gather of 64-bit elements
+// instead of two of 32-bit ones, about half the time (gathers cost by the element).
+GAITBENCH_KINECT_INLINE void load_pair(const float* p, float& first, float& second) {
+  if constexpr (std::endian::native == std::endian::little) {
+    uint64_t pair = 0;
+    std::memcpy(&pair, p, sizeof(pair));
+    first = std::bit_cast<float>(static_cast<uint32_t>(pair));
+    second = std::bit_cast<float>(static_cast<uint32_t>(pair >> 32));
+  } else {
+    first = p[0];
+    second = p[1];
+  }
+}
 
 // Lateral noise for a group of kGroup pixels from u0: each pixel i with bit i of `shift` set reads
 // the disparity around row `d_row` (padded, so the largest shift needs no bounds check) at its
@@ -232,7 +246,7 @@ GAITBENCH_KINECT_INLINE void shift_group(const Tables& t, const float* __restric
                                          uint32_t shift, const uint16_t* __restrict codes,
                                          const uint8_t* __restrict bits, float* __restrict d) {
   const float* __restrict lateral_of_code = t.lateral_of_code;
-  const float* __restrict normal4 = t.normal4;
+  const uint64_t* __restrict normal4_pairs = t.normal4_pairs;
   const int stride = t.stride;
   const auto stride_f = static_cast<float>(stride);
   const int32_t jump_bits = bits_of(t.jump);
@@ -245,8 +259,9 @@ GAITBENCH_KINECT_INLINE void shift_group(const Tables& t, const float* __restric
   float dv[kGroup];
   for (int i = 0; i < kGroup; ++i) sigma[i] = lateral_of_code[code[i]];
   for (int i = 0; i < kGroup; ++i) {
-    du[i] = normal4[bit[i] & 15];
-    dv[i] = normal4[bit[i] >> 4];
+    const uint64_t pair = normal4_pairs[bit[i]];
+    du[i] = std::bit_cast<float>(static_cast<uint32_t>(pair));
+    dv[i] = std::bit_cast<float>(static_cast<uint32_t>(pair >> 32));
   }
   for (int i = 0; i < kGroup; ++i) {
     const float x = static_cast<float>(u0 + i) + sigma[i] * du[i];
@@ -259,10 +274,12 @@ GAITBENCH_KINECT_INLINE void shift_group(const Tables& t, const float* __restric
     const float fy = y - y0f;
     // (In float, exact below 2^24: SSE2 has no 32-bit integer multiply.)
     const auto at = static_cast<int>(y0f * stride_f + x0f);
-    const float p00 = d_row[at];
-    const float p01 = d_row[at + 1];
-    const float p10 = d_row[at + stride];
-    const float p11 = d_row[at + stride + 1];
+    float p00;
+    float p01;
+    float p10;
+    float p11;
+    load_pair(d_row + at, p00, p01);
+    load_pair(d_row + at + stride, p10, p11);
     const float lo = std::min(std::min(p00, p01), std::min(p10, p11));
     const float hi = std::max(std::max(p00, p01), std::max(p10, p11));
     const int32_t smooth = mask_positive(lo) & mask_if(bits_of(hi - lo) <= jump_bits);
@@ -558,6 +575,11 @@ KinectV1::KinectV1(const KinectV1Params& params) : params_(params) {
 
   const std::vector<float> q4 = normal_quantiles(4);
   std::copy(q4.begin(), q4.end(), normal4_.begin());
+  // One look-up (and gather) for both shifts of a pixel.
+  for (size_t b = 0; b < normal4_pairs_.size(); ++b) {
+    normal4_pairs_[b] = uint64_t{std::bit_cast<uint32_t>(normal4_[b & 15u])} |
+                        uint64_t{std::bit_cast<uint32_t>(normal4_[b >> 4])} << 32;
+  }
   const std::vector<float> q8 = normal_quantiles(8);
   std::copy(q8.begin(), q8.end(), normal8_.begin());
   // Resampling reads floor(u + shift) and the pixel after it: at most floor(largest shift) + 1
@@ -940,7 +962,7 @@ GAITBENCH_KINECT_CLONES void KinectV1::resample_and_quantise(const DepthImageF& 
   Tables t{};
   t.lateral_of_code = lateral_of_code_.data();
   t.axial_angle_of_code = axial_angle_of_code_.data();
-  t.normal4 = normal4_.data();
+  t.normal4_pairs = normal4_pairs_.data();
   t.normal8 = normal8_.data();
   t.sigma_of_step = sigma_of_step_.data();
   t.angle_of_step = angle_of_step_.data();

@@ -233,10 +233,11 @@ class KinectV1 {
   KinectFrameTiming frame_timing(int64_t i, RandomStream& rng) const;
 
   // The noise model. `camera_depth_m` is the clean render from camera() (metres along the optical
-  // axis, 0 = nothing hit); `projector_depth_m` the projector's clean view (rendered at the projector's
-  // pose, or warped: see step 1), same size (may be empty when shadows are off). `rng` is this frame's stream
-  // (see the header comment). Writes depth in mm and, when `raw` is given, raw disparity; outputs
-  // are resized when their size differs. Throws InputError for images of the wrong size.
+  // axis, 0 = nothing hit); `projector_depth_m` the projector's clean view (rendered at the
+  // projector's pose, or warped: see step 1), same size (may be empty when shadows are off). `rng`
+  // is this frame's stream (see the header comment). Writes depth in mm and, when `raw` is given,
+  // raw disparity; outputs are resized when their size differs. Throws InputError for images of the
+  // wrong size.
   void process(const DepthImageF& camera_depth_m, const DepthImageF& projector_depth_m,
                RandomStream& rng, KinectV1State& state, DepthImageMm& depth_mm,
                RawDisparityImage* raw = nullptr) const;
@@ -290,6 +291,9 @@ class KinectV1 {
   std::vector<uint16_t> raw_of_mm_;         // mm -> raw disparity
   std::array<float, 16> normal4_{};         // standard normal quantiles, 4-bit (lateral)
   std::array<float, 256> normal8_{};        // standard normal quantiles, 8-bit (axial)
+  // 8 bits -> normal4_ of the low 4 | normal4_ of the high 4 << 32 (float bits): both shifts of a
+  // pixel by one look-up.
+  std::array<uint64_t, 256> normal4_pairs_{};
 };
 
 }  // namespace gaitbench::sim
