@@ -61,25 +61,11 @@ std::vector<float> normal_quantiles(int bits) {
   return out;
 }
 
-// dst |= src moved by s bits (bit q of src lands on bit q + s), rows of `words` 64-bit words.
-GAITBENCH_KINECT_INLINE void or_shifted(const uint64_t* src, uint64_t* dst, int words, int s) {
-  if (s >= 0) {
-    const int ws = s / 64;
-    const int bs = s % 64;
-    for (int i = words - 1; i >= ws; --i) {
-      uint64_t value = src[i - ws] << bs;
-      if (bs != 0 && i - ws - 1 >= 0) value |= src[i - ws - 1] >> (64 - bs);
-      dst[i] |= value;
-    }
-  } else {
-    const int ws = -s / 64;
-    const int bs = -s % 64;
-    for (int i = 0; i + ws < words; ++i) {
-      uint64_t value = src[i + ws] >> bs;
-      if (bs != 0 && i + ws + 1 < words) value |= src[i + ws + 1] << (64 - bs);
-      dst[i] |= value;
-    }
-  }
+// The 64 bits of a bit row from bit 64 (w + ws) + bs on (0 <= bs < 64), word w of the row moved
+// down by 64 ws + bs bits; the caller keeps w + ws + 1 inside the row.
+GAITBENCH_KINECT_INLINE uint64_t bits_from(const uint64_t* row, int w, int ws, int bs) {
+  // (The high word shifted in two steps: by 64 - bs would be undefined for bs = 0.)
+  return (row[w + ws] >> bs) | ((row[w + ws + 1] << 1) << (63 - bs));
 }
 
 void require(bool ok, const char* field, const std::string& rule) {
@@ -94,6 +80,7 @@ void require(bool ok, const char* field, const std::string& rule) {
 // negative, and select by integer masks (0 or -1). The file is built at -O3 with gathers enabled
 // (sim/sensors/CMakeLists.txt), which changes how, not what, they compute.
 constexpr int kChunk = 64;
+constexpr int kMaxWords = 640 / kChunk;  // bit words of a row: validate() allows 640 or 320 wide
 constexpr int kRowBlock = 16;  // rows of disparity computed before their angles (in L1 and L2)
 
 constexpr float kTiny = 1e-6f;  // guards divisions; far below any depth or disparity of interest
@@ -155,10 +142,14 @@ GAITBENCH_KINECT_INLINE uint64_t pack_flags(const uint8_t* flags, int bit = 0) {
   return word;
 }
 
-// The masks (-1 or 0) of the kGroup bits of `group`, bit i into shift[i].
-constexpr int kGroup = 16;
-GAITBENCH_KINECT_INLINE void unpack_masks(uint32_t group, int32_t* __restrict shift) {
-  for (int i = 0; i < kGroup; ++i) shift[i] = mask_if((group & (1u << i)) != 0);
+constexpr int kGroup = 16;  // pixels of a lateral group
+
+// Table indices widened to 32 bits in a loop of their own: GCC gathers with 32-bit indices, but
+// looks up one element at a time with 8- or 16-bit ones (171 instructions instead of 46 for 64
+// floats in the AVX2 clone).
+template <int kCount, typename T>
+GAITBENCH_KINECT_INLINE void widen(const T* __restrict in, int32_t* __restrict out) {
+  for (int i = 0; i < kCount; ++i) out[i] = in[i];
 }
 
 // Random words to bytes, byte i from bits 8 (i % 4) of word i / 4, whatever the platform.
@@ -213,7 +204,7 @@ GAITBENCH_KINECT_INLINE void pair_max_chunk(const float* __restrict p, int left,
 struct Tables {
   const float* lateral_of_code;
   const float* axial_angle_of_code;
-  const float* normal4;
+  const uint64_t* normal4_pairs;  // 8 random bits -> the two 4-bit quantiles, u low, v high
   const float* normal8;
   const float* sigma_of_step;
   const float* angle_of_step;
@@ -227,30 +218,50 @@ struct Tables {
   int32_t max_bits;
 };
 
-// Lateral noise for a group of kGroup pixels from u0: each pixel with its `shift` mask set reads
+// Two neighbouring floats by one 64-bit load: in a vectorised loop one gather of 64-bit elements
+// instead of two of 32-bit ones, about half the time (gathers cost by the element).
+GAITBENCH_KINECT_INLINE void load_pair(const float* p, float& first, float& second) {
+  if constexpr (std::endian::native == std::endian::little) {
+    uint64_t pair = 0;
+    std::memcpy(&pair, p, sizeof(pair));
+    first = std::bit_cast<float>(static_cast<uint32_t>(pair));
+    second = std::bit_cast<float>(static_cast<uint32_t>(pair >> 32));
+  } else {
+    first = p[0];
+    second = p[1];
+  }
+}
+
+// Lateral noise for a group of kGroup pixels from u0: each pixel i with bit i of `shift` set reads
 // the disparity around row `d_row` (padded, so the largest shift needs no bounds check) at its
 // shifted position, bilinear where the four neighbours are valid and within the jump threshold of
 // each other, nearest otherwise; the others keep their own. One random block (128 bits) serves a
 // group: 4 bits for u, 4 for v, a pixel.
-// Rows with at least this many groups to shift draw all their lateral blocks at once: cheaper
-// than block by block from about a fifth of a row's 40 groups (RandomStream::fill's lanes).
-constexpr int kBulkGroups = 8;
+// A row draws the lateral blocks from its first to its last group to shift at once when at least
+// one in kBulkShare of them is used: cheaper than block by block from about a fifth
+// (RandomStream::fill's lanes).
+constexpr int kBulkShare = 5;
 
 GAITBENCH_KINECT_INLINE void shift_group(const Tables& t, const float* __restrict d_row, int u0,
-                                         const int32_t* shift, const uint16_t* __restrict codes,
+                                         uint32_t shift, const uint16_t* __restrict codes,
                                          const uint8_t* __restrict bits, float* __restrict d) {
   const float* __restrict lateral_of_code = t.lateral_of_code;
-  const float* __restrict normal4 = t.normal4;
+  const uint64_t* __restrict normal4_pairs = t.normal4_pairs;
   const int stride = t.stride;
   const auto stride_f = static_cast<float>(stride);
   const int32_t jump_bits = bits_of(t.jump);
+  int32_t code[kGroup];
+  int32_t bit[kGroup];
+  widen<kGroup>(codes, code);
+  widen<kGroup>(bits, bit);
   float sigma[kGroup];
   float du[kGroup];
   float dv[kGroup];
-  for (int i = 0; i < kGroup; ++i) sigma[i] = lateral_of_code[codes[i]];
+  for (int i = 0; i < kGroup; ++i) sigma[i] = lateral_of_code[code[i]];
   for (int i = 0; i < kGroup; ++i) {
-    du[i] = normal4[bits[i] & 15u];
-    dv[i] = normal4[bits[i] >> 4];
+    const uint64_t pair = normal4_pairs[bit[i]];
+    du[i] = std::bit_cast<float>(static_cast<uint32_t>(pair));
+    dv[i] = std::bit_cast<float>(static_cast<uint32_t>(pair >> 32));
   }
   for (int i = 0; i < kGroup; ++i) {
     const float x = static_cast<float>(u0 + i) + sigma[i] * du[i];
@@ -263,10 +274,12 @@ GAITBENCH_KINECT_INLINE void shift_group(const Tables& t, const float* __restric
     const float fy = y - y0f;
     // (In float, exact below 2^24: SSE2 has no 32-bit integer multiply.)
     const auto at = static_cast<int>(y0f * stride_f + x0f);
-    const float p00 = d_row[at];
-    const float p01 = d_row[at + 1];
-    const float p10 = d_row[at + stride];
-    const float p11 = d_row[at + stride + 1];
+    float p00;
+    float p01;
+    float p10;
+    float p11;
+    load_pair(d_row + at, p00, p01);
+    load_pair(d_row + at + stride, p10, p11);
     const float lo = std::min(std::min(p00, p01), std::min(p10, p11));
     const float hi = std::max(std::max(p00, p01), std::max(p10, p11));
     const int32_t smooth = mask_positive(lo) & mask_if(bits_of(hi - lo) <= jump_bits);
@@ -276,7 +289,8 @@ GAITBENCH_KINECT_INLINE void shift_group(const Tables& t, const float* __restric
     const int32_t left = mask_less(fx, 0.5f);
     const float nearest =
         select(mask_less(fy, 0.5f), select(left, p00, p01), select(left, p10, p11));
-    d[i] = select(shift[i], select(smooth, bilinear, nearest), d_row[u0 + i]);
+    const int32_t shifted = mask_if(((shift >> i) & 1u) != 0);
+    d[i] = select(shifted, select(smooth, bilinear, nearest), d_row[u0 + i]);
   }
 }
 
@@ -288,8 +302,10 @@ GAITBENCH_KINECT_INLINE void axial_chunk(const Tables& t, const uint16_t* __rest
   const float* __restrict sigma_of_step = t.sigma_of_step;
   const float* __restrict normal8 = t.normal8;
   const int last = t.last_step;
+  int32_t index[kChunk];
+  widen<kChunk>(bits, index);
   float noise[kChunk];
-  for (int i = 0; i < kChunk; ++i) noise[i] = normal8[bits[i]];
+  for (int i = 0; i < kChunk; ++i) noise[i] = normal8[index[i]];
   if (!steep) {
     for (int i = 0; i < kChunk; ++i) {
       const int k = std::min(static_cast<int>(d[i] * t.steps + 0.5f), last);
@@ -299,21 +315,57 @@ GAITBENCH_KINECT_INLINE void axial_chunk(const Tables& t, const uint16_t* __rest
   }
   const float* __restrict angle_of_step = t.angle_of_step;
   const float* __restrict axial_angle_of_code = t.axial_angle_of_code;
+  widen<kChunk>(codes, index);
   float angle[kChunk];
-  for (int i = 0; i < kChunk; ++i) angle[i] = axial_angle_of_code[codes[i]];
+  for (int i = 0; i < kChunk; ++i) angle[i] = axial_angle_of_code[index[i]];
   for (int i = 0; i < kChunk; ++i) {
     const int k = std::min(static_cast<int>(d[i] * t.steps + 0.5f), last);
     d[i] += (sigma_of_step[k] + angle[i] * angle_of_step[k]) * noise[i];
   }
 }
 
-// Quantised disparity index of a chunk (0: no reading, valid disparity outside the tables or a
-// negative one after noise).
+// Quantised disparity index of a disparity (0: no reading, valid disparity outside the tables or
+// a negative one after noise).
+GAITBENCH_KINECT_INLINE int32_t quantised_step(const Tables& t, float d) {
+  const int index = static_cast<int>(d * t.steps + 0.5f);  // towards 0: negatives give 0
+  return select_int(mask_if(index >= 1) & mask_if(index <= t.last_step), index, 0);
+}
+
+// Quantisation of a chunk, into mm | raw << 16.
 GAITBENCH_KINECT_INLINE void quantise_chunk(const Tables& t, const float* __restrict d,
-                                            int32_t* __restrict k) {
+                                            uint32_t* __restrict both) {
+  const uint32_t* __restrict out_of_step = t.out_of_step;
+  int32_t k[kChunk];
+  for (int i = 0; i < kChunk; ++i) k[i] = quantised_step(t, d[i]);
+  for (int i = 0; i < kChunk; ++i) both[i] = out_of_step[k[i]];
+}
+
+// Axial noise and quantisation of a chunk in one pass, into mm | raw << 16: the operations of
+// axial_chunk and then quantise_chunk, without storing the noisy disparity in between; kSteep as
+// `steep` there.
+template <bool kSteep>
+GAITBENCH_KINECT_INLINE void axial_quantise_chunk(const Tables& t, const uint16_t* __restrict codes,
+                                                  const uint8_t* __restrict bits,
+                                                  const float* __restrict d,
+                                                  uint32_t* __restrict both) {
+  const float* __restrict sigma_of_step = t.sigma_of_step;
+  const float* __restrict angle_of_step = t.angle_of_step;
+  const uint32_t* __restrict out_of_step = t.out_of_step;
+  const int last = t.last_step;
+  int32_t index[kChunk];
+  widen<kChunk>(bits, index);
+  float noise[kChunk];
+  for (int i = 0; i < kChunk; ++i) noise[i] = t.normal8[index[i]];
+  float angle[kChunk];
+  if constexpr (kSteep) {
+    widen<kChunk>(codes, index);
+    for (int i = 0; i < kChunk; ++i) angle[i] = t.axial_angle_of_code[index[i]];
+  }
   for (int i = 0; i < kChunk; ++i) {
-    const int index = static_cast<int>(d[i] * t.steps + 0.5f);  // towards 0: negatives give 0
-    k[i] = select_int(mask_if(index >= 1) & mask_if(index <= t.last_step), index, 0);
+    const int k = std::min(static_cast<int>(d[i] * t.steps + 0.5f), last);
+    float sigma = sigma_of_step[k];
+    if constexpr (kSteep) sigma = sigma + angle[i] * angle_of_step[k];
+    both[i] = out_of_step[quantised_step(t, d[i] + sigma * noise[i])];
   }
 }
 
@@ -523,6 +575,11 @@ KinectV1::KinectV1(const KinectV1Params& params) : params_(params) {
 
   const std::vector<float> q4 = normal_quantiles(4);
   std::copy(q4.begin(), q4.end(), normal4_.begin());
+  // One look-up (and gather) for both shifts of a pixel.
+  for (size_t b = 0; b < normal4_pairs_.size(); ++b) {
+    normal4_pairs_[b] = uint64_t{std::bit_cast<uint32_t>(normal4_[b & 15u])} |
+                        uint64_t{std::bit_cast<uint32_t>(normal4_[b >> 4])} << 32;
+  }
   const std::vector<float> q8 = normal_quantiles(8);
   std::copy(q8.begin(), q8.end(), normal8_.begin());
   // Resampling reads floor(u + shift) and the pixel after it: at most floor(largest shift) + 1
@@ -745,27 +802,71 @@ namespace {
 
 // Dilates bit rows: dst row v gets src rows v + v_lo .. v + v_hi (clamped to the image), each
 // moved by u_lo .. u_hi bits (bit q of a source lands on q - s for s in [u_lo, u_hi], so that
-// pixel p collects pixels p + u_lo .. p + u_hi). `scratch` holds the horizontal pass.
+// pixel p collects pixels p + u_lo .. p + u_hi). `scratch` holds the horizontal pass. Both passes
+// double the span they cover at each step (ORs of 1, 2, 4, ... neighbours: 4 steps for a 9-wide
+// window instead of 9), the same bits as OR-ing every neighbour.
 GAITBENCH_KINECT_CLONES void dilate(const std::vector<uint64_t>& src,
                                     std::vector<uint64_t>& scratch, std::vector<uint64_t>& dst,
                                     int words, int height, int u_lo, int u_hi, int v_lo, int v_hi) {
   const auto row = [words](auto& bits, int v) {
     return bits.data() + static_cast<size_t>(v) * static_cast<size_t>(words);
   };
+  // Along u, in a copy of the row with kMaxWords zero words either side, so that no bit the
+  // result needs is lost before the last move (shifts beyond the row's width give nothing).
+  const int width = 64 * words;
+  u_lo = std::max(u_lo, -width);
+  u_hi = std::min(u_hi, width);
+  constexpr int kPadded = 3 * kMaxWords;
+  // (Zero words beyond the padded row for the reads of the largest moves, 2 kMaxWords words.)
+  std::array<uint64_t, kPadded + 2 * kMaxWords + 1> wide{};
+  // Words of `wide` the result depends on: from the first one read to the last source bit.
+  const int w_lo = (64 * kMaxWords + u_lo) / 64;
+  const int w_hi = std::min(kPadded, (64 * kMaxWords + width + u_hi) / 64 + 1);
   std::fill(scratch.begin(), scratch.end(), 0);
-  for (int v = 0; v < height; ++v) {
+  for (int v = 0; v < height && u_lo <= u_hi; ++v) {
     const uint64_t* s = row(src, v);
     bool any = false;
     for (int w = 0; w < words; ++w) any = any || s[w] != 0;
     if (!any) continue;
-    for (int shift = -u_hi; shift <= -u_lo; ++shift) or_shifted(s, row(scratch, v), words, shift);
+    std::fill_n(wide.begin(), kPadded, 0);
+    std::copy_n(s, words, wide.data() + kMaxWords);
+    // wide bit j = OR of the row's bits j .. j + covered - 1 (ascending w reads words not yet
+    // updated).
+    for (int covered = 1; covered < u_hi - u_lo + 1;) {
+      const int step = std::min(covered, u_hi - u_lo + 1 - covered);
+      for (int w = w_lo; w < w_hi; ++w) wide[w] |= bits_from(wide.data(), w, step / 64, step % 64);
+      covered += step;
+    }
+    const int first_bit = 64 * kMaxWords + u_lo;  // >= 0: u_lo >= -width
+    uint64_t* out = row(scratch, v);
+    for (int w = 0; w < words; ++w) {
+      out[w] = bits_from(wide.data(), w, first_bit / 64, first_bit % 64);
+    }
   }
-  for (int v = 0; v < height; ++v) {
+  // Along v: the rows whose window starts above the image directly, then the others from
+  // scratch row r = OR of rows r .. r + n - 1 (rows beyond the image give nothing).
+  const int n = v_hi - v_lo + 1;
+  const int first = std::clamp(-v_lo, 0, height);
+  for (int v = 0; v < first; ++v) {
     uint64_t* d = row(dst, v);
-    for (int r = std::max(0, v + v_lo); r <= std::min(height - 1, v + v_hi); ++r) {
+    for (int r = 0; r <= std::min(height - 1, v + v_hi); ++r) {
       const uint64_t* s = row(scratch, r);
       for (int w = 0; w < words; ++w) d[w] |= s[w];
     }
+  }
+  for (int covered = 1; covered < n;) {
+    const int step = std::min(covered, n - covered);
+    for (int r = 0; r + step < height; ++r) {
+      uint64_t* s = row(scratch, r);
+      const uint64_t* t = row(scratch, r + step);
+      for (int w = 0; w < words; ++w) s[w] |= t[w];
+    }
+    covered += step;
+  }
+  for (int v = first; v < height && v + v_lo < height && n > 0; ++v) {
+    uint64_t* d = row(dst, v);
+    const uint64_t* s = row(scratch, v + v_lo);
+    for (int w = 0; w < words; ++w) d[w] |= s[w];
   }
 }
 
@@ -861,7 +962,7 @@ GAITBENCH_KINECT_CLONES void KinectV1::resample_and_quantise(const DepthImageF& 
   Tables t{};
   t.lateral_of_code = lateral_of_code_.data();
   t.axial_angle_of_code = axial_angle_of_code_.data();
-  t.normal4 = normal4_.data();
+  t.normal4_pairs = normal4_pairs_.data();
   t.normal8 = normal8_.data();
   t.sigma_of_step = sigma_of_step_.data();
   t.angle_of_step = angle_of_step_.data();
@@ -889,21 +990,30 @@ GAITBENCH_KINECT_CLONES void KinectV1::resample_and_quantise(const DepthImageF& 
       bytes_of_words(state.axial_words_.data(), state.axial_words_.size(),
                      state.axial_bits_.data());
     }
-    // The lateral blocks of a row follow each other: with many groups to shift, draw them all at
-    // once (the same words as group by group).
+    // The lateral blocks of a row follow each other: with many groups to shift, draw those from
+    // the first to the last at once (the same words as group by group).
     const uint32_t* row_lateral = nullptr;
     if (lateral) {
       const uint64_t* edge =
           state.edge_.data() + static_cast<size_t>(v) * static_cast<size_t>(words);
       int groups = 0;
+      int first = -1;
+      int last = -1;
       for (int w = 0; w < words; ++w) {
-        for (int g = 0; g < kChunk / kGroup; ++g)
-          groups += ((edge[w] >> (kGroup * g)) & 0xFFFFu) != 0;
+        for (int g = 0; g < kChunk / kGroup; ++g) {
+          if (((edge[w] >> (kGroup * g)) & 0xFFFFu) == 0) continue;
+          ++groups;
+          last = (kChunk / kGroup) * w + g;
+          if (first < 0) first = last;
+        }
       }
-      if (groups >= kBulkGroups) {
-        rng.seek(kLateralBlock + static_cast<uint64_t>(kChunk / kGroup) * static_cast<uint64_t>(v) *
-                                     static_cast<uint64_t>(words));
-        rng.fill(state.lateral_words_.data(), state.lateral_words_.size());
+      if (groups > 1 && kBulkShare * groups >= last - first + 1) {
+        rng.seek(kLateralBlock +
+                 static_cast<uint64_t>(kChunk / kGroup) * static_cast<uint64_t>(v) *
+                     static_cast<uint64_t>(words) +
+                 static_cast<uint64_t>(first));
+        rng.fill(state.lateral_words_.data() + 4 * first,
+                 4 * static_cast<size_t>(last - first + 1));
         row_lateral = state.lateral_words_.data();
         next_block = ~uint64_t{0};
       }
@@ -932,38 +1042,42 @@ GAITBENCH_KINECT_CLONES void KinectV1::resample_and_quantise(const DepthImageF& 
         }
         uint8_t lateral_bits[kGroup];
         bytes_of_words(lateral_words, 4, lateral_bits);
-        int32_t shift[kGroup];
-        unpack_masks(static_cast<uint32_t>(group), shift);
         const int g0 = u0 + kGroup * g;
-        shift_group(t, d_row, g0, shift, codes + g0, lateral_bits, d + kGroup * g);
+        shift_group(t, d_row, g0, static_cast<uint32_t>(group), codes + g0, lateral_bits,
+                    d + kGroup * g);
       }
-      if (axial) axial_chunk(t, codes + u0, state.axial_bits_.data() + u0, state.steep_[word], d);
       uint16_t* __restrict o = out + u0;
-      if (!quantise && !axial && !lateral) {
-        // Only shadows and the window: the clean depth where they leave a reading.
-        const float* __restrict z = camera.row(v) + u0;
-        for (int i = 0; i < kChunk; ++i) {
-          o[i] = static_cast<uint16_t>(
-              select_int(mask_positive(d[i]), clean_mm(z[i], t.min_bits, t.max_bits), 0));
-        }
-      } else if (!quantise) {
-        for (int i = 0; i < kChunk; ++i) {
-          const int32_t mm = clean_mm(t.fb / std::max(d[i], kTiny), t.min_bits, t.max_bits);
-          o[i] = static_cast<uint16_t>(select_int(mask_positive(d[i]), mm, 0));
-        }
-      } else {
-        int32_t k[kChunk];
-        quantise_chunk(t, d, k);
+      if (quantise) {
         // One look-up for both outputs.
-        const uint32_t* __restrict out_of_step = t.out_of_step;
         uint32_t both[kChunk];
-        for (int i = 0; i < kChunk; ++i) both[i] = out_of_step[k[i]];
+        const uint8_t* bits = state.axial_bits_.data() + u0;
+        if (!axial) {
+          quantise_chunk(t, d, both);
+        } else if (state.steep_[word] != 0) {
+          axial_quantise_chunk<true>(t, codes + u0, bits, d, both);
+        } else {
+          axial_quantise_chunk<false>(t, codes + u0, bits, d, both);
+        }
         for (int i = 0; i < kChunk; ++i) o[i] = static_cast<uint16_t>(both[i]);
         if (raw_out != nullptr) {
           uint16_t* __restrict r = raw_out + u0;
           for (int i = 0; i < kChunk; ++i) r[i] = static_cast<uint16_t>(both[i] >> 16);
         }
         continue;
+      }
+      if (axial) axial_chunk(t, codes + u0, state.axial_bits_.data() + u0, state.steep_[word], d);
+      if (!axial && !lateral) {
+        // Only shadows and the window: the clean depth where they leave a reading.
+        const float* __restrict z = camera.row(v) + u0;
+        for (int i = 0; i < kChunk; ++i) {
+          o[i] = static_cast<uint16_t>(
+              select_int(mask_positive(d[i]), clean_mm(z[i], t.min_bits, t.max_bits), 0));
+        }
+      } else {
+        for (int i = 0; i < kChunk; ++i) {
+          const int32_t mm = clean_mm(t.fb / std::max(d[i], kTiny), t.min_bits, t.max_bits);
+          o[i] = static_cast<uint16_t>(select_int(mask_positive(d[i]), mm, 0));
+        }
       }
       if (raw_out != nullptr) {
         for (int i = 0; i < kChunk; ++i) raw_out[u0 + i] = raw_of_mm_[o[i]];
