@@ -41,16 +41,16 @@ if(NOT TARGET gaitbench::bullet)
     INTERFACE_LINK_LIBRARIES "${_bullet_libs}")
 endif()
 
-# PCL: point clouds and PCD files (datasets exporters, algorithms). Only the components we use,
-# which keeps configure and link times down.
-find_package(PCL 1.12 REQUIRED COMPONENTS common io)
-
 # libarchive: the tar shards of the WebDataset export.
 find_package(LibArchive 3.4 REQUIRED)
 
 if(GAITBENCH_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # PCL, for the tests only: the PCD export's clouds are loaded back with pcl::io::loadPCDFile and
+  # its LZF streams decompressed with pcl::lzfDecompress (the binary writes both itself, so it
+  # does not load PCL's io library and VTK, OpenNI, boost behind it). Only the components used.
+  find_package(PCL 1.12 REQUIRED COMPONENTS common io)
   # libfreenect's sync wrapper and the fakenect replayer (libfreenect-dev, libfreenect-bin): the
   # fakenect export is replayed through a real libfreenect program.
   find_library(GAITBENCH_FREENECT_SYNC freenect_sync REQUIRED)

@@ -3,12 +3,13 @@ add_library(gaitbench_datasets
   csv_file.cc csv_reader.cc dataset_info.cc dataset_reader.cc dataset_writer.cc file_util.cc
   frame_pipeline.cc generate.cc heap_tuning.cc png_encoder.cc png_io.cc rgb_writer.cc sensor_tables.cc
   export/bvh_export.cc export/export.cc export/fakenect_export.cc export/opensim_export.cc
-  export/pcd_export.cc export/rotation_angles.cc export/tar_writer.cc export/webdataset_export.cc)
+  export/lzf.cc export/pcd_export.cc export/rotation_angles.cc export/tar_writer.cc
+  export/webdataset_export.cc)
 add_library(gaitbench::datasets ALIAS gaitbench_datasets)
 target_link_libraries(gaitbench_datasets
   PUBLIC gaitbench_sim
   PRIVATE PNG::PNG gaitbench::isal nlohmann_json::nlohmann_json Threads::Threads
-          LibArchive::LibArchive pcl_common pcl_io)
+          LibArchive::LibArchive)
 gaitbench_set_warnings(gaitbench_datasets)
 # Sweeps, shards, resume, checksums and progress (issue 5), kept apart so merges stay simple.
 target_sources(gaitbench_datasets PRIVATE

@@ -1,24 +1,41 @@
 #include "datasets/export/pcd_export.h"
 
-#include <pcl/io/lzf.h>
-#include <pcl/io/pcd_io.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "datasets/csv_file.h"
 #include "datasets/dataset_format.h"
 #include "datasets/dataset_reader.h"
+#include "datasets/export/lzf.h"
 #include "datasets/file_util.h"
 #include "sim/core/errors.h"
 
 namespace gaitbench::datasets {
+namespace {
+
+// The header PCL's PCDWriter gives a pcl::PointXYZL cloud (PCD v0.7: fields x y z as float,
+// label as uint32, one each; the padding after z is not a field), organised, with identity
+// viewpoint, for the binary_compressed data after it.
+std::string pcd_xyzl_header(int width, int height) {
+  const long long points = static_cast<long long>(width) * height;
+  return "# .PCD v0.7 - Point Cloud Data file format\n"
+         "VERSION 0.7\n"
+         "FIELDS x y z label\n"
+         "SIZE 4 4 4 4\n"
+         "TYPE F F F U\n"
+         "COUNT 1 1 1 1\n"
+         "WIDTH " +
+         std::to_string(width) + "\nHEIGHT " + std::to_string(height) +
+         "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(points) +
+         "\nDATA binary_compressed\n";
+}
+
+}  // namespace
 
 void export_pcd(const DatasetReader& reader, const std::filesystem::path& out,
                 const ExportOptions& options, ExportSummary& summary) {
@@ -46,16 +63,14 @@ void export_pcd(const DatasetReader& reader, const std::filesystem::path& out,
         rays[static_cast<size_t>(v * w + u)] = sensor.camera.ray(u, v).cast<float>();
       }
     }
-    // PCL gives the header (and the LZF compressor); the points are laid out as PCL's
-    // binary_compressed has them, one plane per field (x..., y..., z..., label...), into buffers
-    // reused frame after frame. PCL's own writer allocates and maps fresh buffers per file, four
-    // times slower here.
-    pcl::PointCloud<pcl::PointXYZL> shape(static_cast<uint32_t>(w), static_cast<uint32_t>(h));
-    shape.is_dense = false;  // NaN where there is no reading
-    const std::string header = pcl::PCDWriter::generateHeader(shape) + "DATA binary_compressed\n";
+    // binary_compressed as PCL reads it: the points one plane per field (x..., y..., z...,
+    // label...), LZF-compressed behind the compressed and raw sizes (uint32 each), into buffers
+    // reused frame after frame.
+    const std::string header = pcd_xyzl_header(w, h);
     const size_t n = rays.size();
     std::vector<char> planes(n * 16);
-    std::vector<char> compressed(n * 16 * 3 / 2 + 8);
+    std::vector<uint8_t> compressed(8 + lzf_max_compressed_size(planes.size()));
+    LzfCompressor lzf;
     float* px = reinterpret_cast<float*>(planes.data());
     float* py = px + n;
     float* pz = py + n;
@@ -84,11 +99,11 @@ void export_pcd(const DatasetReader& reader, const std::filesystem::path& out,
         plabel[i] = labels.data()[i];
       }
       const auto raw_size = static_cast<uint32_t>(planes.size());
-      const uint32_t packed = pcl::lzfCompress(planes.data(), raw_size, compressed.data() + 8,
-                                               static_cast<uint32_t>(compressed.size() - 8));
+      const auto packed = static_cast<uint32_t>(
+          lzf.compress(std::span(reinterpret_cast<const uint8_t*>(planes.data()), planes.size()),
+                       std::span(compressed).subspan(8)));
       const std::string name = std::filesystem::path(frame.file).stem().string() + ".pcd";
       const std::filesystem::path path = dir / name;
-      if (packed == 0) throw sim::RuntimeFailure(path.string() + ": LZF compression failed");
       std::memcpy(compressed.data(), &packed, 4);
       std::memcpy(compressed.data() + 4, &raw_size, 4);
       const std::filesystem::path tmp = temporary_sibling(path);

@@ -5,7 +5,7 @@ target_include_directories(fakenect_replay PRIVATE ${GAITBENCH_FREENECT_INCLUDE}
 target_link_libraries(fakenect_replay PRIVATE ${GAITBENCH_FREENECT_SYNC})
 
 gaitbench_add_test(datasets_export_test
-  SOURCES export_test.cc
+  SOURCES export_test.cc lzf_test.cc
   LIBS gaitbench_datasets nlohmann_json::nlohmann_json LibArchive::LibArchive pcl_common pcl_io)
 add_dependencies(datasets_export_test fakenect_replay)
 target_compile_definitions(datasets_export_test PRIVATE

@@ -203,25 +203,26 @@ TEST_F(ExportTest, PcdCloudsLoadWithPclOrganisedInTheSensorFrame) {
     reader.read_depth("kinect_feet", frame, depth);
     reader.read_labels("kinect_feet", frame, labels);
     int seen_labels = 0;
-    for (int v = 0; v < 480; v += 7) {
-      for (int u = 0; u < 640; u += 5) {
+    // Every point: the LZF stream is the exporter's own, PCL decompresses it.
+    for (int v = 0; v < 480; ++v) {
+      for (int u = 0; u < 640; ++u) {
         const pcl::PointXYZL& p = cloud.at(u, v);
         const uint16_t mm = depth.at(u, v);
-        EXPECT_EQ(p.label, labels.at(u, v));
+        ASSERT_EQ(p.label, labels.at(u, v)) << u << "," << v;
         if (mm == 0) {
-          EXPECT_TRUE(std::isnan(p.z));
+          ASSERT_TRUE(std::isnan(p.x) && std::isnan(p.y) && std::isnan(p.z)) << u << "," << v;
           continue;
         }
         // z is the depth; x, y reproject onto the pixel.
         ASSERT_NEAR(p.z, mm * 1e-3, 1e-6);
         const auto uv = kinect.camera.project(Eigen::Vector3d(p.x, p.y, p.z));
         ASSERT_TRUE(uv.has_value());
-        EXPECT_NEAR(uv->x(), u, 1e-3);
-        EXPECT_NEAR(uv->y(), v, 1e-3);
+        ASSERT_NEAR(uv->x(), u, 1e-3);
+        ASSERT_NEAR(uv->y(), v, 1e-3);
         if (p.label >= 1 && p.label <= 15) ++seen_labels;
       }
     }
-    EXPECT_GT(seen_labels, 50);  // the legs are in view
+    EXPECT_GT(seen_labels, 1000);  // the legs are in view
   }
   const std::vector<std::string> times = lines_of(slurp(dir / "pcd/kinect_feet/frames.csv"));
   ASSERT_EQ(times.size(), frames.size() + 1);
