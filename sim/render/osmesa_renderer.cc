@@ -284,7 +284,16 @@ void OsmesaRenderer::release() noexcept {
   context_ = nullptr;
 }
 
+void OsmesaRenderer::hand_over() noexcept {
+  if (context_ != nullptr && OSMesaGetCurrentContext() == context_) {
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  }
+  creator_thread_ = std::thread::id();
+}
+
 void OsmesaRenderer::make_current() {
+  // A renderer handed over belongs to the first thread that uses it.
+  if (creator_thread_ == std::thread::id()) creator_thread_ = std::this_thread::get_id();
   // GL contexts bind to a thread; a renderer used from another thread would race its creator.
   if (std::this_thread::get_id() != creator_thread_) {
     throw RuntimeFailure("OsmesaRenderer: used from a thread other than the one that created it");
@@ -627,6 +636,14 @@ void OsmesaRenderer::render(const RenderCamera& camera, std::span<const DrawItem
 }
 
 std::unique_ptr<Renderer> make_default_renderer() { return std::make_unique<OsmesaRenderer>(); }
+
+std::future<std::unique_ptr<Renderer>> start_default_renderer() {
+  return std::async(std::launch::async, [] {
+    auto renderer = std::make_unique<OsmesaRenderer>();
+    renderer->hand_over();
+    return std::unique_ptr<Renderer>(std::move(renderer));
+  });
+}
 
 }  // namespace gaitbench::sim
 

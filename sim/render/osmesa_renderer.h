@@ -66,6 +66,10 @@ class OsmesaRenderer final : public Renderer {
   void render(const RenderCamera& camera, std::span<const DrawItem> items,
               RenderOutput& out) override;
   const char* backend_name() const override { return "osmesa"; }
+  // Unbinds the context from the calling thread, which must not use the renderer again: the next
+  // thread to upload or render adopts it. For a renderer set up on a helper thread
+  // (start_default_renderer) and used on another, one thread at a time as ever.
+  void hand_over() noexcept;
 
   // GL_VERSION and GL_RENDERER of the context, for logs and reports.
   const std::string& gl_version() const { return gl_version_; }
@@ -115,7 +119,8 @@ class OsmesaRenderer final : public Renderer {
 
   OsmesaRendererOptions options_;
   osmesa_context* context_ = nullptr;
-  std::thread::id creator_thread_;  // GL contexts bind to a thread; render/upload check it
+  // GL contexts bind to a thread; render/upload check it (none after hand_over: the next adopts)
+  std::thread::id creator_thread_;
   // OSMesaMakeCurrent needs a colour buffer of its own; we render into FBOs, so 1x1 RGBA suffices.
   uint8_t default_buffer_[4] = {0, 0, 0, 0};
   unsigned int program_ = 0;

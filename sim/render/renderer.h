@@ -3,6 +3,7 @@
 // transforms from one camera and reads back metric depth and part labels. Backends: OSMesa
 // (osmesa_renderer.h); EGL-surfaceless later, for Mesa >= 25.1 where OSMesa is gone.
 
+#include <future>
 #include <memory>
 #include <span>
 
@@ -51,5 +52,9 @@ class Renderer {
 
 // The default backend of this build (OSMesa). Throws RuntimeFailure when it cannot start.
 std::unique_ptr<Renderer> make_default_renderer();
+// make_default_renderer() on a thread of its own, so the caller can go on setting up while the
+// context is created and the shaders compiled (~10 ms with llvmpipe). The renderer arrives
+// unbound; the first thread that uploads or renders with it adopts it.
+std::future<std::unique_ptr<Renderer>> start_default_renderer();
 
 }  // namespace gaitbench::sim

@@ -141,6 +141,8 @@ struct Simulator::ScalarModel {
 
 Simulator::Simulator(Scene scene, const SimulatorOptions& options)
     : scene_(std::move(scene)), options_(options) {
+  // The GL context and shaders are made on a helper thread while the world is built.
+  std::future<std::unique_ptr<Renderer>> renderer = start_default_renderer();
   const MotionSpec& m = scene_.motion;
   const bool treadmill = on_treadmill(m);
   if (treadmill && scene_.rollator.present) {
@@ -307,7 +309,7 @@ Simulator::Simulator(Scene scene, const SimulatorOptions& options)
   }
   build_targets();
 
-  renderer_ = make_default_renderer();
+  renderer_ = renderer.get();
   handles_.reserve(world_->objects().size());
   for (const SceneObject& object : world_->objects())
     handles_.push_back(renderer_->upload(object.mesh));

@@ -12,10 +12,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <future>
 #include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -631,6 +633,42 @@ TEST(OsmesaRendererTest, TwoRenderersInOneThreadKeepTheirOwnMeshes) {
     EXPECT_EQ(out_b.labels.at(2, 2), 3);
     EXPECT_NEAR(out_b.depth.at(2, 2), 3.0, 1e-5);
   }
+}
+
+TEST(OsmesaRendererTest, ARendererStartedOnAHelperThreadIsAdoptedByItsFirstUser) {
+  // start_default_renderer: context and shaders made on a thread of their own, handed over.
+  std::future<std::unique_ptr<Renderer>> started = start_default_renderer();
+  OsmesaRenderer here;  // another context current on this thread meanwhile
+  const MeshHandle quad_here = here.upload(make_quad(10.0, 10.0, 1));
+  const std::unique_ptr<Renderer> renderer = started.get();
+  ASSERT_NE(renderer, nullptr);
+  const MeshHandle box = renderer->upload(make_box(Eigen::Vector3d(0.5, 0.5, 0.5), 2));
+  const PinholeCamera camera = kinect_camera().scaled_to(160, 120);
+  RenderOutput out;
+  RenderOutput out_here;
+  for (int i = 0; i < 2; ++i) {
+    const DrawItem item{box, translation(0, 0, 1.0)};
+    renderer->render(render_camera(camera), {&item, 1}, out);
+    const DrawItem item_here{quad_here, translation(0, 0, 2.0)};
+    here.render(render_camera(camera), {&item_here, 1}, out_here);
+    EXPECT_EQ(out.labels.at(80, 60), 2);
+    EXPECT_NEAR(out.depth.at(80, 60), 0.75, 1e-5);
+    EXPECT_EQ(out.labels.at(2, 2), label::kBackground);
+    EXPECT_EQ(out_here.labels.at(80, 60), 1);
+    EXPECT_NEAR(out_here.depth.at(80, 60), 2.0, 1e-5);
+  }
+  // Adopted: from now on it is this thread's, and another thread is refused as before.
+  bool refused = false;
+  std::thread([&] {
+    try {
+      const DrawItem item{box, translation(0, 0, 1.0)};
+      RenderOutput elsewhere;
+      renderer->render(render_camera(camera), {&item, 1}, elsewhere);
+    } catch (const RuntimeFailure&) {
+      refused = true;
+    }
+  }).join();
+  EXPECT_TRUE(refused);
 }
 
 TEST(OsmesaRendererTest, NearPlaneClipsAndEmptySceneIsBackground) {
