@@ -1,8 +1,9 @@
 #include "datasets/checksums.h"
 
-#include <zlib.h>
+#include <isa-l/crc.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <vector>
@@ -18,11 +19,12 @@ namespace fs = std::filesystem;
 std::string file_checksum(const fs::path& path) {
   StdioFile file(std::fopen(path.c_str(), "rb"));
   if (!file) throw sim::RuntimeFailure(path.string() + ": cannot read: " + std::strerror(errno));
-  uLong crc = crc32(0L, Z_NULL, 0);
+  // zlib's CRC-32 (reflected IEEE), by ISA-L's folding code: several times faster, same value.
+  uint32_t crc = 0;
   std::vector<unsigned char> buffer(1 << 16);
   size_t n = 0;
   while ((n = std::fread(buffer.data(), 1, buffer.size(), file.get())) > 0) {
-    crc = crc32(crc, buffer.data(), static_cast<uInt>(n));
+    crc = crc32_gzip_refl(crc, buffer.data(), n);
   }
   if (std::ferror(file.get()) != 0) {
     throw sim::RuntimeFailure(path.string() + ": cannot read: " + std::strerror(errno));

@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <sstream>
+#include <utility>
 
 #include "datasets/dataset_writer.h"
 #include "datasets/file_util.h"
@@ -203,6 +205,13 @@ int64_t write_sequence(sim::Simulator& simulator, DatasetWriter& writer, const R
   // This thread renders; the pipeline's workers apply the sensor models and encode and write the
   // frames rendered before.
   FramePipeline pipeline(simulator, writer, pipeline_workers(options.threads));
+  // Gait events and strides depend on the motion alone (const, thread-safe): found on a helper
+  // thread, on the core left idle while this one uploads meshes and compiles the first draw.
+  auto gait = std::async(std::launch::async, [&simulator] {
+    std::vector<sim::GaitEvent> found = simulator.gait_events();
+    std::vector<sim::StrideRecord> strides = simulator.strides(found);
+    return std::pair(std::move(found), std::move(strides));
+  });
   int64_t frames_done = 0;
   int64_t frames_reused = 0;
   for (const Event& e : events) {
@@ -237,8 +246,8 @@ int64_t write_sequence(sim::Simulator& simulator, DatasetWriter& writer, const R
   }
   pipeline.finish();
   progress.finish();
-  const std::vector<sim::GaitEvent> gait_events = simulator.gait_events();
-  writer.write_gait(gait_events, simulator.strides(gait_events));
+  const auto [gait_events, strides] = gait.get();
+  writer.write_gait(gait_events, strides);
   writer.finish();
 
   return frames_reused;
