@@ -206,7 +206,8 @@ int64_t write_sequence(sim::Simulator& simulator, DatasetWriter& writer, const R
   // frames rendered before.
   FramePipeline pipeline(simulator, writer, pipeline_workers(options.threads));
   // Gait events and strides depend on the motion alone (const, thread-safe): found on a helper
-  // thread, on the core left idle while this one uploads meshes and compiles the first draw.
+  // thread, on the core left idle while this one compiles the first draw (llvmpipe's JIT) and the
+  // workers wait for that frame.
   auto gait = std::async(std::launch::async, [&simulator] {
     std::vector<sim::GaitEvent> found = simulator.gait_events();
     std::vector<sim::StrideRecord> strides = simulator.strides(found);
