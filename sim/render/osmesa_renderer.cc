@@ -35,6 +35,9 @@ namespace {
 // Distinct resolutions kept alive at once; a run has a handful of sensors, so more than this means
 // the caller is sweeping sizes and the least recently used framebuffer is recycled.
 constexpr size_t kMaxTargets = 8;
+constexpr int kWarmUpWidth =
+    32;  // warm_up's target: small, the shader variants do not depend on size
+constexpr int kWarmUpHeight = 24;
 
 // Triangles per cluster for culling parts of a mesh outside the view (mesh_clusters.h): small
 // enough that a 1 m floor tile's worth of triangles can go, large enough that the per-cluster box
@@ -289,6 +292,35 @@ void OsmesaRenderer::hand_over() noexcept {
     OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   }
   creator_thread_ = std::thread::id();
+}
+
+void OsmesaRenderer::warm_up() {
+  const size_t meshes_before = meshes_.size();
+  const uint64_t frame_before = frame_;
+  const MeshHandle quad = upload(make_quad(4.0, 4.0, 1));
+  const MeshHandle box = upload(make_box(Eigen::Vector3d(0.2, 0.2, 0.2), 2));
+  RenderCamera camera;
+  camera.intrinsics = PinholeCamera::from_fov(kWarmUpWidth, kWarmUpHeight, 1.0, 0.75);
+  DrawItem items[] = {{quad, Pose::Identity()}, {box, Pose::Identity()}};
+  items[0].X_WM.translation() = Eigen::Vector3d(0.0, 0.0, 2.0);
+  items[1].X_WM.translation() = Eigen::Vector3d(0.0, 0.0, 1.0);
+  RenderOutput out;
+  render(camera, items, out);
+  for (size_t i = meshes_before; i < meshes_.size(); ++i) {
+    glDeleteVertexArrays(1, &meshes_[i].vao);
+    glDeleteBuffers(1, &meshes_[i].vertex_buffer);
+    glDeleteBuffers(1, &meshes_[i].index_buffer);
+  }
+  meshes_.resize(meshes_before);
+  for (auto it = targets_.begin(); it != targets_.end(); ++it) {
+    if (it->width == kWarmUpWidth && it->height == kWarmUpHeight && it->last_used == frame_) {
+      destroy_target(*it);
+      targets_.erase(it);
+      break;
+    }
+  }
+  frame_ = frame_before;
+  check_gl("warm-up");
 }
 
 void OsmesaRenderer::make_current() {
@@ -640,6 +672,7 @@ std::unique_ptr<Renderer> make_default_renderer() { return std::make_unique<Osme
 std::future<std::unique_ptr<Renderer>> start_default_renderer() {
   return std::async(std::launch::async, [] {
     auto renderer = std::make_unique<OsmesaRenderer>();
+    renderer->warm_up();
     renderer->hand_over();
     return std::unique_ptr<Renderer>(std::move(renderer));
   });

@@ -70,6 +70,11 @@ class OsmesaRenderer final : public Renderer {
   // thread to upload or render adopts it. For a renderer set up on a helper thread
   // (start_default_renderer) and used on another, one thread at a time as ever.
   void hand_over() noexcept;
+  // Draws a small throw-away scene (an open quad two-sided, a closed box culled: the kinds of draw
+  // render() makes) into a target of its own and reads it back, so that llvmpipe compiles its
+  // shader variants now rather than at the first real frame. Leaves no mesh or target behind:
+  // handles and images afterwards are those of a renderer that never drew.
+  void warm_up();
 
   // GL_VERSION and GL_RENDERER of the context, for logs and reports.
   const std::string& gl_version() const { return gl_version_; }

@@ -671,6 +671,28 @@ TEST(OsmesaRendererTest, ARendererStartedOnAHelperThreadIsAdoptedByItsFirstUser)
   EXPECT_TRUE(refused);
 }
 
+TEST(OsmesaRendererTest, WarmUpLeavesNoMeshBehindAndChangesNoPixel) {
+  OsmesaRenderer cold;
+  OsmesaRenderer warm;
+  warm.warm_up();
+  const PinholeCamera camera = kinect_camera().scaled_to(160, 120);
+  RenderOutput out_cold;
+  RenderOutput out_warm;
+  for (OsmesaRenderer* r : {&cold, &warm}) {
+    EXPECT_EQ(r->upload(make_quad(10.0, 10.0, 3)), 0);  // the warm-up's meshes are gone
+    EXPECT_EQ(r->upload(make_box(Eigen::Vector3d(0.5, 0.5, 0.5), 2)), 1);
+    const std::array<DrawItem, 2> items = {DrawItem{0, translation(0, 0, 3.0)},
+                                           DrawItem{1, translation(0.1, 0, 1.0)}};
+    r->render(render_camera(camera), items, r == &cold ? out_cold : out_warm);
+  }
+  EXPECT_EQ(warm.triangles_drawn(), cold.triangles_drawn());
+  EXPECT_GT(warm.triangles_drawn_culled(), 0u);
+  EXPECT_TRUE(out_warm.depth == out_cold.depth);  // bit for bit
+  EXPECT_TRUE(out_warm.labels == out_cold.labels);
+  EXPECT_EQ(out_warm.labels.at(80, 60), 2);
+  EXPECT_THROW(warm.is_closed(2), InputError);
+}
+
 TEST(OsmesaRendererTest, NearPlaneClipsAndEmptySceneIsBackground) {
   OsmesaRenderer renderer;
   const MeshHandle quad = renderer.upload(make_quad(1.0, 1.0, 5));
