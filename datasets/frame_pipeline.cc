@@ -17,7 +17,7 @@ FramePipeline::FramePipeline(const sim::Simulator& simulator, DatasetWriter& wri
   // Rendered frames hold a slot each, so only salvaged rows (resume) make the ring grow.
   jobs_.resize(static_cast<size_t>(slots + 2));
   for (int i = slots - 1; i >= 0; --i) free_.push_back(i);
-  scratch_.resize(static_cast<size_t>(std::max(workers, 1)));
+  scratch_.resize(static_cast<size_t>(workers + 1));  // the last: the caller's (inline, helping)
   for (auto& per_sensor : scratch_) per_sensor.resize(simulator_.depth_sensors().size());
   try {
     for (int w = 0; w < workers; ++w) {
@@ -46,7 +46,12 @@ void FramePipeline::rethrow_locked() {
 
 sim::CleanDepth& FramePipeline::acquire() {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [this] { return !free_.empty() || error_; });
+  // Rather than wait for a slot, the caller finishes a queued frame itself: the scheduler tends to
+  // keep the workers on one core and the renderer on the other, and leaves the renderer's core
+  // idle for a millisecond or more when it blocks (measured: 0.1 core-seconds of a 1.2 s run).
+  while (free_.empty() && !error_) {
+    if (!help_locked(lock)) changed_.wait(lock);
+  }
   rethrow_locked();
   acquired_ = free_.back();
   free_.pop_back();
@@ -72,7 +77,7 @@ void FramePipeline::push(const Job& job) {
   if (workers_.empty()) {
     // Inline, on the caller's thread; the slot is free again whether or not this throws.
     if (job.slot >= 0) free_.push_back(job.slot);
-    finish_images(job, scratch_[0]);
+    finish_images(job, scratch_.back());
     write_row(job);
     return;
   }
@@ -102,7 +107,9 @@ void FramePipeline::submit_salvaged(size_t sensor, const std::string* row) {
 
 void FramePipeline::finish() {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [this] { return count_ == 0 || error_; });
+  while (count_ > 0 && !error_) {
+    if (!help_locked(lock)) changed_.wait(lock);  // the drain on every core, as in acquire()
+  }
   rethrow_locked();
 }
 
@@ -124,31 +131,41 @@ void FramePipeline::commit_locked() {
   }
 }
 
+bool FramePipeline::help_locked(std::unique_lock<std::mutex>& lock) {
+  if (workers_.empty() || stop_ || error_ || taken_ == count_) return false;
+  finish_next_locked(lock, scratch_.back());
+  return true;
+}
+
+void FramePipeline::finish_next_locked(std::unique_lock<std::mutex>& lock,
+                                       std::vector<sim::DepthModelState>& scratch) {
+  // Found again by its number: the ring may grow meanwhile, and the job leaves it only once done.
+  const uint64_t seq = head_seq_ + taken_;
+  const Job copy = job_at(taken_++);
+  lock.unlock();
+  std::exception_ptr error;
+  try {
+    finish_images(copy, scratch);
+  } catch (...) {
+    error = std::current_exception();
+  }
+  lock.lock();
+  if (error) {
+    if (!error_) error_ = error;
+  } else {
+    job_at(static_cast<size_t>(seq - head_seq_)).done = true;
+    commit_locked();
+  }
+  changed_.notify_all();
+}
+
 void FramePipeline::run(size_t worker) {
   std::vector<sim::DepthModelState>& scratch = scratch_[worker];
   std::unique_lock lock(mutex_);
   while (true) {
     changed_.wait(lock, [this] { return stop_ || (!error_ && taken_ < count_); });
     if (stop_) return;
-    // Found again by its number: the ring may grow meanwhile, and the job leaves it only once
-    // done.
-    const uint64_t seq = head_seq_ + taken_;
-    const Job copy = job_at(taken_++);
-    lock.unlock();
-    std::exception_ptr error;
-    try {
-      finish_images(copy, scratch);
-    } catch (...) {
-      error = std::current_exception();
-    }
-    lock.lock();
-    if (error) {
-      if (!error_) error_ = error;
-    } else {
-      job_at(static_cast<size_t>(seq - head_seq_)).done = true;
-      commit_locked();
-    }
-    changed_.notify_all();
+    finish_next_locked(lock, scratch);
   }
 }
 

@@ -43,7 +43,8 @@ class FramePipeline {
   FramePipeline(const FramePipeline&) = delete;
   FramePipeline& operator=(const FramePipeline&) = delete;
 
-  // A free slot to render a frame into (waits while all are in flight). Rethrows a worker error.
+  // A free slot to render a frame into; while all are in flight, finishes queued frames itself or
+  // waits. Rethrows a worker error.
   sim::CleanDepth& acquire();
   // Queues the slot last acquired, rendered by Simulator::render_clean_depth (its sensor and
   // frame are in it).
@@ -51,7 +52,8 @@ class FramePipeline {
   // Queues a frames.csv row whose images are already on disk (resume); `row` must outlive the
   // pipeline's finish().
   void submit_salvaged(size_t sensor, const std::string* row);
-  // Waits until every submitted frame is written. Rethrows a worker error.
+  // Returns once every submitted frame is written, finishing queued ones itself meanwhile.
+  // Rethrows a worker error.
   void finish();
 
  private:
@@ -66,6 +68,13 @@ class FramePipeline {
     bool done = false;  // images written: its row may go once every older row has
   };
   void run(size_t worker);
+  // Takes the oldest queued job, finishes its images with the lock released, marks it done and
+  // commits what can be. Called with the lock held.
+  void finish_next_locked(std::unique_lock<std::mutex>& lock,
+                          std::vector<sim::DepthModelState>& scratch);
+  // The caller's thread finishes a queued job (with its own scratch) if there is one; false if
+  // there is none to take.
+  bool help_locked(std::unique_lock<std::mutex>& lock);
   void stop_workers();
   void rethrow_locked();
   void push(const Job& job);
@@ -92,7 +101,7 @@ class FramePipeline {
   std::exception_ptr error_;
   std::mutex mutex_;
   std::condition_variable changed_;
-  // Per worker (one for inline use), per depth sensor: the model's scratch.
+  // Per worker and one for the caller (inline, or helping), per depth sensor: the model's scratch.
   std::vector<std::vector<sim::DepthModelState>> scratch_;
   std::vector<std::thread> workers_;
 };

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "same_files.h"
 #include "sim/scene/scene_loader.h"
 #include "sim/scene/scene_writer.h"
 #include "test_dir.h"
@@ -45,6 +46,36 @@ TEST(FramePipelineTest, RowsKeepSubmissionOrderWhateverTheQueueHolds) {
     for (size_t i = 0; i < salvaged.size(); ++i) EXPECT_EQ(lines[2 + i], salvaged[i]);
     EXPECT_EQ(lines[42].rfind("1,", 0), 0u) << lines[42];
   }
+}
+
+// With every slot in flight the caller finishes queued frames itself (acquire, finish) instead of
+// waiting: with one slot for two workers it does so for most frames, and the files are those of
+// the inline pipeline, as they are with slots to spare.
+TEST(FramePipelineTest, CallerFinishingFramesItselfWritesTheSameFiles) {
+  const sim::Scene scene =
+      sim::load_scene(std::string(GAITBENCH_SOURCE_DIR) + "/scenes/checks/kinect_wall.yaml");
+  gaitbench::testing::TestDir dir;
+  struct Config {
+    int workers, slots;
+    const char* name;
+  };
+  const Config configs[] = {{0, 0, "inline"}, {2, 1, "one_slot"}, {2, 4, "four_slots"}};
+  for (const Config& config : configs) {
+    sim::Simulator simulator(scene);
+    DatasetWriter writer(dir / config.name, simulator, sim::scene_to_yaml(simulator.scene()));
+    {
+      FramePipeline pipeline(simulator, writer, config.workers, config.slots);
+      for (int frame = 0; frame < 12; ++frame) {
+        simulator.render_clean_depth(0, frame, pipeline.acquire());
+        pipeline.submit();
+      }
+      pipeline.finish();
+    }
+    EXPECT_EQ(writer.frames_written(0), 12) << config.name;
+    writer.finish();
+  }
+  gaitbench::testing::expect_same_files(dir / "inline", dir / "one_slot");
+  gaitbench::testing::expect_same_files(dir / "inline", dir / "four_slots");
 }
 
 }  // namespace
