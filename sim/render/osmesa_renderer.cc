@@ -12,15 +12,12 @@
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <thread>
-#include <unordered_map>
 
 #include "sim/core/errors.h"
 #include "sim/render/depth_linearise.h"
@@ -28,6 +25,7 @@
 #include "sim/render/gl_projection.h"
 #include "sim/render/mesh_clusters.h"
 #include "sim/render/mesh_components.h"
+#include "sim/render/prepared_mesh.h"
 
 namespace gaitbench::sim {
 
@@ -39,11 +37,6 @@ constexpr size_t kMaxTargets = 8;
 constexpr int kWarmUpWidth =
     32;  // warm_up's target: small, the shader variants do not depend on size
 constexpr int kWarmUpHeight = 24;
-
-// Triangles per cluster for culling parts of a mesh outside the view (mesh_clusters.h): small
-// enough that a 1 m floor tile's worth of triangles can go, large enough that the per-cluster box
-// test and draw range stay cheap next to the vertex work they save.
-constexpr int kClusterTriangles = 64;
 
 constexpr const char* kVertexShader = R"glsl(#version 330 core
 layout(location = 0) in vec3 position_M;
@@ -129,30 +122,6 @@ GLuint compile_shader(GLenum kind, const char* source, const char* what) {
     throw RuntimeFailure(std::string("OsmesaRenderer: cannot compile the ") + what + ": " + log);
   }
   return shader;
-}
-
-// Closed and consistently wound: with vertices identified by position (builders duplicate vertices
-// along seams to carry different normals), every directed edge occurs once and its reverse once.
-// Then a ray from outside always meets a front face first, so culling back faces is invisible.
-bool closed_and_oriented(const TriangleMesh& mesh) {
-  if (mesh.indices.empty()) return false;
-  const std::vector<uint32_t> canonical = vertex_ids_by_position(mesh).of_vertex;
-  std::unordered_map<uint64_t, int> edges;
-  edges.reserve(mesh.indices.size());
-  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
-    const uint32_t v[3] = {canonical[mesh.indices[3 * t]], canonical[mesh.indices[3 * t + 1]],
-                           canonical[mesh.indices[3 * t + 2]]};
-    if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0]) return false;  // degenerate: be safe
-    for (int e = 0; e < 3; ++e) {
-      const uint64_t key = (static_cast<uint64_t>(v[e]) << 32) | v[(e + 1) % 3];
-      if (++edges[key] > 1) return false;
-    }
-  }
-  for (const auto& [key, count] : edges) {
-    const uint64_t reverse = (key << 32) | (key >> 32);
-    if (edges.find(reverse) == edges.end()) return false;
-  }
-  return true;
 }
 
 // Buffer offsets travel through GL's pointer parameters (a GL 1.5 legacy).
@@ -306,7 +275,16 @@ void OsmesaRenderer::warm_up() {
   items[0].X_WM.translation() = Eigen::Vector3d(0.0, 0.0, 2.0);
   items[1].X_WM.translation() = Eigen::Vector3d(0.0, 0.0, 1.0);
   RenderOutput out;
-  render(camera, items, out);
+  // The quad is rasterised, not drawn as a flat rectangle: its shader variant is the one wanted.
+  const bool flat_on_cpu = options_.flat_rectangles_on_cpu;
+  options_.flat_rectangles_on_cpu = false;
+  try {
+    render(camera, items, out);
+  } catch (...) {
+    options_.flat_rectangles_on_cpu = flat_on_cpu;
+    throw;
+  }
+  options_.flat_rectangles_on_cpu = flat_on_cpu;
   for (size_t i = meshes_before; i < meshes_.size(); ++i) {
     glDeleteVertexArrays(1, &meshes_[i].vao);
     glDeleteBuffers(1, &meshes_[i].vertex_buffer);
@@ -373,15 +351,9 @@ void OsmesaRenderer::create_program() {
   glUseProgram(program_);  // the only program this context ever uses
 }
 
-MeshHandle OsmesaRenderer::upload(const TriangleMesh& mesh) {
-  try {
-    mesh.check();
-  } catch (const std::logic_error& e) {
-    throw InputError(std::string("OsmesaRenderer::upload: ") + e.what());
-  }
-  if (mesh.indices.size() > static_cast<size_t>(INT_MAX)) {
-    throw InputError("OsmesaRenderer::upload: more indices than glDrawElements can draw");
-  }
+MeshHandle OsmesaRenderer::upload(const PreparedMesh& prepared) {
+  if (prepared.mesh == nullptr) throw InputError("OsmesaRenderer::upload: no mesh prepared");
+  const TriangleMesh& mesh = *prepared.mesh;
   make_current();
   static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "positions must be packed float3");
   const size_t n = mesh.vertex_count();
@@ -407,32 +379,22 @@ MeshHandle OsmesaRenderer::upload(const TriangleMesh& mesh) {
   glEnableVertexAttribArray(1);
   // The I variant keeps the label an integer all the way to the R8UI attachment.
   glVertexAttribIPointer(1, 1, GL_UNSIGNED_BYTE, sizeof(uint8_t), buffer_offset(position_bytes));
-  // Triangles reordered into spatial clusters, each a contiguous index range, so that render() can
-  // skip the clusters outside the view.
-  MeshComponents parts = find_components(mesh);
-  buffers.components = std::move(parts.components);
-  std::vector<uint32_t> indices = mesh.indices;
-  buffers.clusters =
-      cluster_triangles(mesh.positions, indices, kClusterTriangles, parts.of_triangle);
+  // Triangles in cluster order, each cluster a contiguous index range, so that render() can skip
+  // the clusters outside the view.
+  const std::vector<uint32_t>& indices = prepared.indices;
   glGenBuffers(1, &buffers.index_buffer);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers.index_buffer);  // recorded in the VAO
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)),
                indices.empty() ? nullptr : indices.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
-  buffers.index_count = static_cast<int>(mesh.indices.size());
-  buffers.closed = closed_and_oriented(mesh);
-  buffers.flat = find_flat_rectangle(mesh);
-  if (n > 0) {
-    Eigen::Vector3f lo = mesh.positions[0];
-    Eigen::Vector3f hi = mesh.positions[0];
-    for (const Eigen::Vector3f& p : mesh.positions) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-    buffers.box_min = lo.cast<double>();
-    buffers.box_max = hi.cast<double>();
-  }
+  buffers.index_count = static_cast<int>(indices.size());
+  buffers.closed = prepared.closed;
+  buffers.flat = prepared.flat;
+  buffers.box_min = prepared.box_min;
+  buffers.box_max = prepared.box_max;
+  buffers.components = prepared.components;
+  buffers.clusters = prepared.clusters;
   const GLenum error = glGetError();
   if (error != GL_NO_ERROR) {
     glDeleteVertexArrays(1, &buffers.vao);

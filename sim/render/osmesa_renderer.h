@@ -73,9 +73,9 @@ class OsmesaRenderer final : public Renderer {
   explicit OsmesaRenderer(const OsmesaRendererOptions& options = {});
   ~OsmesaRenderer() override;
 
-  // Throws InputError when the mesh is inconsistent (TriangleMesh::check), RuntimeFailure on GL
-  // errors.
-  MeshHandle upload(const TriangleMesh& mesh) override;
+  using Renderer::upload;
+  // Throws RuntimeFailure on GL errors.
+  MeshHandle upload(const PreparedMesh& prepared) override;
   // Throws ParamError for a bad camera (intrinsics, near/far), InputError for an unknown mesh
   // handle, RuntimeFailure on GL errors or a resolution beyond the implementation's limits.
   void render(const RenderCamera& camera, std::span<const DrawItem> items,

@@ -11,6 +11,7 @@
 #include "sim/core/image.h"
 #include "sim/core/mesh.h"
 #include "sim/core/pose.h"
+#include "sim/render/prepared_mesh.h"
 
 namespace gaitbench::sim {
 
@@ -41,8 +42,11 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Copies the mesh to the device once; the handle stays valid for the renderer's life.
-  virtual MeshHandle upload(const TriangleMesh& mesh) = 0;
+  // Copies the mesh to the device once; the handle stays valid for the renderer's life. Throws
+  // InputError when the mesh is inconsistent (TriangleMesh::check).
+  MeshHandle upload(const TriangleMesh& mesh) { return upload(prepare_mesh(mesh)); }
+  // The same for a mesh prepared beforehand (on any thread: no GL), whose mesh is still alive.
+  virtual MeshHandle upload(const PreparedMesh& prepared) = 0;
   // Draws `items` seen from `camera` into `out`. Must be called from the thread that created the
   // renderer (GL contexts are bound to a thread). Throws RuntimeFailure when the backend fails.
   virtual void render(const RenderCamera& camera, std::span<const DrawItem> items,
@@ -52,9 +56,11 @@ class Renderer {
 
 // The default backend of this build (OSMesa). Throws RuntimeFailure when it cannot start.
 std::unique_ptr<Renderer> make_default_renderer();
-// make_default_renderer() on a thread of its own, so the caller can go on setting up while the
-// context is created and the shaders compiled (~10 ms with llvmpipe). The renderer arrives
-// unbound; the first thread that uploads or renders with it adopts it.
+// make_default_renderer() on a thread of its own, so the caller can go on setting up (and prepare
+// its meshes, prepare_mesh) while the context is created, the shaders compiled and their llvmpipe
+// variants built (OSMesa here: context 13-24 ms, program 22 ms, warm-up draw 18 ms with Mesa's
+// shader cache warm, 50 ms cold). The renderer arrives unbound; the first thread that uploads or
+// renders with it adopts it.
 std::future<std::unique_ptr<Renderer>> start_default_renderer();
 
 }  // namespace gaitbench::sim

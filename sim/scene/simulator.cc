@@ -309,10 +309,13 @@ Simulator::Simulator(Scene scene, const SimulatorOptions& options)
   }
   build_targets();
 
+  // The meshes' analysis needs no GL: done before waiting for the context, which takes longer.
+  std::vector<PreparedMesh> prepared;
+  prepared.reserve(world_->objects().size());
+  for (const SceneObject& object : world_->objects()) prepared.push_back(prepare_mesh(object.mesh));
   renderer_ = renderer.get();
-  handles_.reserve(world_->objects().size());
-  for (const SceneObject& object : world_->objects())
-    handles_.push_back(renderer_->upload(object.mesh));
+  handles_.reserve(prepared.size());
+  for (const PreparedMesh& mesh : prepared) handles_.push_back(renderer_->upload(mesh));
   draw_items_.resize(handles_.size());
 }
 
