@@ -4,10 +4,11 @@
 // of workers applies the sensor model (Simulator::apply_depth_model), encodes and writes the
 // frame's images, several frames at once; each frame's frames.csv row is then written in the order
 // submitted, by whichever worker completes the oldest frame, so the bytes do not depend on timing
-// or on the number of workers. The workers touch only the depth sensors' files of the
-// DatasetWriter (frame PNGs, frames.csv); ground truth and scalar readings stay on the caller's
-// thread. With no workers everything runs inline. A resumed run also queues rows salvaged from
-// the killed run (submit_salvaged), so frames.csv keeps frame order whichever frames were
+// or on the number of workers. While every slot is in flight the caller, rather than block,
+// finishes queued frames itself, as a worker would. The workers touch only the depth sensors' files
+// of the DatasetWriter (frame PNGs, frames.csv); ground truth and scalar readings stay on the
+// caller's thread. With no workers everything runs inline. A resumed run also queues rows salvaged
+// from the killed run (submit_salvaged), so frames.csv keeps frame order whichever frames were
 // rendered again.
 
 #include <condition_variable>

@@ -8,14 +8,16 @@ cameras.
     bench/tools/generate_speed.py [--gaitbench build/bench/gaitbench] [--scenes a,b] [--runs 3]
         [--duration S] [--threads 2] [--out /tmp/generate_speed]
 
-Each scene runs --runs times; the row shows the best run (the least disturbed by other load) and
-the spread of the reported factor. The machine's load average is printed first: figures taken
+Each scene runs --runs times; the row shows the best run (the least disturbed by other load), the
+median and the spread of the reported factor: on a shared virtual machine the same run's CPU time
+varies by 20 % from minute to minute. The machine's load average is printed first: figures taken
 under load are not the machine's."""
 import argparse
 import os
 import re
 import resource
 import shutil
+import statistics
 import subprocess
 import sys
 import time
@@ -57,16 +59,17 @@ def main():
     ap.add_argument("--out", default="/tmp/generate_speed")
     a = ap.parse_args()
     print(f"load average before: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
-    print("| scene | simulated | frames | real-time factor (best; range) | process wall | CPU | "
+    print("| scene | simulated | frames | real-time factor (best; median; range) | process wall | CPU | "
           "CPU per frame |")
     print("|---|---|---|---|---|---|---|")
     for scene in a.scenes.split(","):
         runs = [run_once(a.gaitbench, scene, a.out, a.threads, a.duration) for _ in range(a.runs)]
         best = max(runs, key=lambda r: r["factor"])
         lo, hi = min(r["factor"] for r in runs), max(r["factor"] for r in runs)
+        median = statistics.median(r["factor"] for r in runs)
         per_frame = 1000.0 * best["cpu_s"] / best["frames"] if best["frames"] else float("nan")
         print(f"| {scene} | {best['sim_s']:.0f} s | {best['frames']} | {best['factor']:.1f}x "
-              f"({lo:.1f}-{hi:.1f}) | {best['wall_s']:.2f} s | {best['cpu_s']:.2f} s "
+              f"({median:.1f}; {lo:.1f}-{hi:.1f}) | {best['wall_s']:.2f} s | {best['cpu_s']:.2f} s "
               f"({100.0 * best['cpu_s'] / best['wall_s']:.0f} %) | {per_frame:.1f} ms |")
         sys.stdout.flush()
     print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")

@@ -59,10 +59,11 @@
 // force.
 //
 // Cost, one core of the reference machine (bench/micro/kinect_v1_benchmark.cc, a loaded 2-core
-// Xeon with AVX-512; minimum of repetitions): 1.7 ms a frame at 640x480 with everything on, for
-// the shipped scene rollator_kinect_feet (BM_KinectV1Shipped; 3.5 ms before the AVX clones), 1.1
-// ms for the synthetic rollator view, up to 1.8 ms when most of the image lies near depth edges,
-// 2.0 ms with lateral_everywhere; 0.25 ms at 320x240. The passes run over 64-pixel chunks that
+// Xeon with AVX-512; median of 3 repetitions): 1.4 ms a frame at 640x480 with everything on, for
+// the shipped scene rollator_kinect_feet (BM_KinectV1Shipped; 1.7 ms before the table look-ups
+// were widened and the dilation doubled, 3.5 ms before the AVX clones), 1.0 ms for the synthetic
+// rollator view, up to 1.5 ms when most of the image lies near depth edges, 1.6 ms with
+// lateral_everywhere; 0.25 ms at 320x240. The passes run over 64-pixel chunks that
 // vectorise, compiled also for AVX2 and AVX-512 and chosen at load time, with the same bytes
 // whatever the CPU (see kinect_v1.cc). Nothing is allocated per frame once KinectV1State and the
 // outputs have seen the resolution.
