@@ -15,3 +15,8 @@ set_source_files_properties(kinect_v1.cc TARGET_DIRECTORY gaitbench_sim PROPERTI
 # -ffp-contract=off so that every clone gives the same bytes.
 set_source_files_properties(kinect_projector_view.cc TARGET_DIRECTORY gaitbench_sim PROPERTIES
   COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-O3;-ffp-contract=off;-fno-trapping-math;-mprefer-vector-width=512>")
+# The RGB preview's shading (a division pair and a square root a pixel), vectorised with clones
+# likewise: -ffp-contract=off so that every clone gives the same bytes, -fno-math-errno so that
+# std::sqrt is the instruction (errno is never read; values are unchanged).
+set_source_files_properties(rgb_camera.cc TARGET_DIRECTORY gaitbench_sim PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-O3;-ffp-contract=off;-fno-trapping-math;-fno-math-errno;-mprefer-vector-width=512>")

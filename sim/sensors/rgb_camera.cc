@@ -7,6 +7,7 @@
 
 #include "sim/core/errors.h"
 #include "sim/core/part_labels.h"
+#include "sim/core/simd_clones.h"
 
 namespace gaitbench::sim {
 namespace {
@@ -60,6 +61,49 @@ const std::array<Rgb8, 256>& palette_table() {
 
 uint8_t scale(uint8_t c, float s) {
   return static_cast<uint8_t>(std::min(255.0f, static_cast<float>(c) * s + 0.5f));
+}
+
+// The smaller of the two one-sided steps to a valid neighbour (0 when there is none), so depth
+// edges do not bend the normal. Written as selects, so that it vectorises.
+GAITBENCH_SIMD_INLINE float one_sided_step(float z0, float a, float b) {
+  const bool a_ok = a > 0.0f, b_ok = b > 0.0f;
+  const float da = z0 - a, db = b - z0;
+  const float nearer = std::abs(da) <= std::abs(db) ? da : db;
+  const float either = a_ok ? da : (b_ok ? db : 0.0f);
+  return a_ok && b_ok ? nearer : either;
+}
+
+// The headlight shading factor ambient + diffuse cos of a pixel at depth z0 > 0 with the steps z_u,
+// z_v to its neighbours and ray (x, y, 1). With P = z (x, y, 1) and the surface's depth gradient
+// g = (fx z_u, fy z_v) / z, the normal is n ~ (-g_u, -g_v, 1 + g_u x + g_v y) and n . (x, y, 1) = 1
+// exactly, so the cosine is 1 / (|n| |ray|): one square root a pixel.
+struct Shading {
+  float fx, fy, ambient, diffuse;
+};
+GAITBENCH_SIMD_INLINE float shading_factor(const Shading& k, float z0, float z_u, float z_v,
+                                           float x, float y) {
+  const float gu = k.fx * z_u / z0;
+  const float gv = k.fy * z_v / z0;
+  const float nz = 1.0f + gu * x + gv * y;
+  const float lambert = 1.0f / std::sqrt((gu * gu + gv * gv + nz * nz) * (x * x + y * y + 1.0f));
+  return k.ambient + k.diffuse * lambert;
+}
+
+// shading_factor of the n pixels from z[0] on, which all have both neighbours in their row and
+// the rows above and below (`stride` floats apart), branch-free so that it vectorises: scalar
+// division and square root bounded the preview at 8 ns a pixel. Pixels without depth get a value
+// that is not used. The same IEEE operations in every clone (the file has -ffp-contract=off).
+GAITBENCH_SIMD_CLONES void interior_shading_factors(const Shading& k, const float* z, size_t stride,
+                                                    const float* ray_x, float y, int n,
+                                                    float* out) {
+  const float* above = z - stride;
+  const float* below = z + stride;
+  for (int i = 0; i < n; ++i) {
+    const float z0 = z[i];
+    const float z_u = one_sided_step(z0, z[i - 1], z[i + 1]);
+    const float z_v = one_sided_step(z0, above[i], below[i]);
+    out[i] = shading_factor(k, z0, z_u, z_v, ray_x[i], y);
+  }
 }
 
 }  // namespace
@@ -175,38 +219,51 @@ void RgbCamera::shade(const DepthImageF& depth_m, const LabelImage& labels,
   const float* z = depth_m.data();
   const uint8_t* label = labels.data();
   const std::array<Rgb8, 256>& palette_of = palette_table();
-  // The smaller of the two one-sided steps to a valid neighbour (0 when there is none), so depth
-  // edges do not bend the normal.
-  const auto step = [](float z0, float a, float b) {
-    const bool a_ok = a > 0.0f, b_ok = b > 0.0f;
-    const float da = z0 - a, db = b - z0;
-    if (a_ok && b_ok) return std::abs(da) <= std::abs(db) ? da : db;
-    return a_ok ? da : b_ok ? db : 0.0f;
-  };
-  // One canvas pixel. With P = z (x, y, 1) and the surface's depth gradient g = (fx z_u, fy z_v)
-  // / z, the normal is n ~ (-g_u, -g_v, 1 + g_u x + g_v y) and n . (x, y, 1) = 1 exactly, so the
-  // headlight's cosine is 1 / (|n| |ray|): one square root a pixel.
-  const auto colour = [&](int u, int v) -> Rgb8 {
-    const size_t i = static_cast<size_t>(v) * static_cast<size_t>(cw) + static_cast<size_t>(u);
-    const float z0 = z[i];
-    if (!(z0 > 0.0f)) return kBackground;
-    const float z_u = step(z0, u > 0 ? z[i - 1] : 0.0f, u + 1 < cw ? z[i + 1] : 0.0f);
-    const float z_v = step(z0, v > 0 ? z[i - static_cast<size_t>(cw)] : 0.0f,
-                           v + 1 < ch ? z[i + static_cast<size_t>(cw)] : 0.0f);
-    const float x = ray_x_[static_cast<size_t>(u)];
-    const float y = ray_y_[static_cast<size_t>(v)];
-    const float gu = fx * z_u / z0;
-    const float gv = fy * z_v / z0;
-    const float nz = 1.0f + gu * x + gv * y;
-    const float lambert = 1.0f / std::sqrt((gu * gu + gv * gv + nz * nz) * (x * x + y * y + 1.0f));
-    const float s = ambient + diffuse * lambert;
+  const Shading k{fx, fy, ambient, diffuse};
+  const auto colour_of = [&](size_t i, float s) {
     const Rgb8 base = palette_of[label[i]];
     return Rgb8{scale(base.r, s), scale(base.g, s), scale(base.b, s)};
   };
-  if (source_u_.empty()) {
+  // One canvas pixel, at the border or resampled through the distortion.
+  const auto colour = [&](int u, int v) __attribute__((always_inline))->Rgb8 {
+    const size_t i = static_cast<size_t>(v) * static_cast<size_t>(cw) + static_cast<size_t>(u);
+    const float z0 = z[i];
+    if (!(z0 > 0.0f)) return kBackground;
+    const float z_u = one_sided_step(z0, u > 0 ? z[i - 1] : 0.0f, u + 1 < cw ? z[i + 1] : 0.0f);
+    const float z_v = one_sided_step(z0, v > 0 ? z[i - static_cast<size_t>(cw)] : 0.0f,
+                                     v + 1 < ch ? z[i + static_cast<size_t>(cw)] : 0.0f);
+    return colour_of(i, shading_factor(k, z0, z_u, z_v, ray_x_[static_cast<size_t>(u)],
+                                       ray_y_[static_cast<size_t>(v)]));
+  };
+  if (source_u_.empty() && (cw != w || ch != h || w < 3 || h < 3)) {
     for (int v = 0; v < h; ++v) {
       Rgb8* row = out.row(v);
       for (int u = 0; u < w; ++u) row[u] = colour(u, v);
+    }
+    return;
+  }
+  if (source_u_.empty()) {
+    // The canvas is the image: the border pixel by pixel, the interior in vectorised chunks.
+    constexpr int kChunk = 64;
+    float factor[kChunk];
+    const auto stride = static_cast<size_t>(cw);
+    for (int v = 0; v < h; ++v) {
+      Rgb8* row = out.row(v);
+      if (v == 0 || v == h - 1) {
+        for (int u = 0; u < w; ++u) row[u] = colour(u, v);
+        continue;
+      }
+      row[0] = colour(0, v);
+      row[w - 1] = colour(w - 1, v);
+      const float y = ray_y_[static_cast<size_t>(v)];
+      for (int u0 = 1; u0 < w - 1; u0 += kChunk) {
+        const int n = std::min(kChunk, w - 1 - u0);
+        const size_t first = static_cast<size_t>(v) * stride + static_cast<size_t>(u0);
+        interior_shading_factors(k, z + first, stride, ray_x_.data() + u0, y, n, factor);
+        for (int j = 0; j < n; ++j) {
+          row[u0 + j] = z[first + j] > 0.0f ? colour_of(first + j, factor[j]) : kBackground;
+        }
+      }
     }
     return;
   }
