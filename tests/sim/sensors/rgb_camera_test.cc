@@ -106,6 +106,65 @@ TEST_F(RgbPreviewTest, PaletteTimesHeadlightShadingAndBackground) {
   EXPECT_THROW(camera.shade(DepthImageF(10, 10), LabelImage(10, 10), image), InputError);
 }
 
+// Every pixel of a preview (a sphere before a wall, its silhouette, the image's border and the
+// background beyond the wall) is the headlight shading computed pixel by pixel from the depth:
+// the vectorised interior and the border agree with the plain formula to the bit.
+TEST_F(RgbPreviewTest, EveryPixelIsTheShadingFormulaOfItsDepth) {
+  RgbCameraParams p;
+  p.width = 320;
+  p.height = 200;
+  const RgbCamera camera(p);
+  TriangleMesh mesh =
+      make_quad(3.0, 2.0, label::kFloor, 4);  // the wall, 3 m ahead; not all the view
+  mesh.append(make_sphere(0.3, label::kFirstSegment + 9, 48, 24),
+              make_pose(Eigen::Vector3d(0.2, 0.1, -1.2), Eigen::Matrix3d::Identity()));
+  const RenderOutput r =
+      render(camera, mesh, make_pose(Eigen::Vector3d(0, 0, 3.0), Eigen::Matrix3d::Identity()));
+  ColourImage image;
+  camera.shade(r.depth, r.labels, image);
+  const PinholeCamera& k = camera.render_camera();
+  const int w = k.width, h = k.height;
+  ASSERT_EQ(image.width(), w);
+  const auto depth = [&](int u, int v) {
+    return u >= 0 && u < w && v >= 0 && v < h ? r.depth.at(u, v) : 0.0f;
+  };
+  const auto step = [](float z0, float a, float b) {
+    if (a > 0.0f && b > 0.0f) return std::abs(z0 - a) <= std::abs(b - z0) ? z0 - a : b - z0;
+    return a > 0.0f ? z0 - a : b > 0.0f ? b - z0 : 0.0f;
+  };
+  const auto scale = [](uint8_t c, float s) {
+    return static_cast<uint8_t>(std::min(255.0f, static_cast<float>(c) * s + 0.5f));
+  };
+  int shaded = 0, background = 0, mismatches = 0;
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const float z0 = depth(u, v);
+      Rgb8 expected = RgbCamera::kBackground;
+      if (z0 > 0.0f) {
+        const float z_u = step(z0, depth(u - 1, v), depth(u + 1, v));
+        const float z_v = step(z0, depth(u, v - 1), depth(u, v + 1));
+        const auto x = static_cast<float>((u - k.cx) / k.fx);
+        const auto y = static_cast<float>((v - k.cy) / k.fy);
+        const float gu = static_cast<float>(k.fx) * z_u / z0;
+        const float gv = static_cast<float>(k.fy) * z_v / z0;
+        const float nz = 1.0f + gu * x + gv * y;
+        const float lambert =
+            1.0f / std::sqrt((gu * gu + gv * gv + nz * nz) * (x * x + y * y + 1.0f));
+        const float s = static_cast<float>(p.ambient) + static_cast<float>(p.diffuse) * lambert;
+        const Rgb8 base = RgbCamera::palette(r.labels.at(u, v));
+        expected = Rgb8{scale(base.r, s), scale(base.g, s), scale(base.b, s)};
+        ++shaded;
+      } else {
+        ++background;
+      }
+      mismatches += image.at(u, v) == expected ? 0 : 1;
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(shaded, w * h / 2);
+  EXPECT_GT(background, 1000);
+}
+
 TEST_F(RgbPreviewTest, DistortionBendsTheImageAsTheProjectionDoes) {
   RgbCameraParams p;
   p.distortion.k1 = -0.2;  // barrel: off-centre points move toward the centre
