@@ -11,10 +11,12 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -98,13 +100,20 @@ TEST(GenerateCliTest, KilledRunLeavesNoManifestAndResumeIsByteIdentical) {
   }
   std::sort(delivered.begin(), delivered.end());
   ASSERT_GT(delivered.size(), 30u);
-  for (const std::string& kill_after : {delivered[4], delivered[30]}) {
-    const fs::path out = dir / ("killed_" + kill_after.substr(0, 6));
+  // Killed once the k-th delivered frame's row is on disk (in frames.csv's temporary, header
+  // first): rows go out in frame order, images may be finished out of it.
+  const auto lines_in = [](const fs::path& path) {
+    std::ifstream in(path);
+    return std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n');
+  };
+  for (const size_t k : {size_t{4}, size_t{30}}) {
+    const fs::path out = dir / ("killed_" + delivered[k].substr(0, 6));
     const pid_t pid = start(
         {"generate", "rollator_kinect_feet", "--quiet", "--frames", frames, "--out", out.string()});
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     bool seen = false;
-    while (!(seen = fs::exists(out / "sensors/kinect_feet/depth" / kill_after)) &&
+    while (!(seen = lines_in(out / "sensors/kinect_feet/.frames.csv.tmp") >=
+                    static_cast<std::ptrdiff_t>(k + 2)) &&
            std::chrono::steady_clock::now() < deadline) {
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
