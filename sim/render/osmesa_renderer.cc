@@ -389,12 +389,7 @@ MeshHandle OsmesaRenderer::upload(const PreparedMesh& prepared) {
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   buffers.index_count = static_cast<int>(indices.size());
-  buffers.closed = prepared.closed;
-  buffers.flat = prepared.flat;
-  buffers.box_min = prepared.box_min;
-  buffers.box_max = prepared.box_max;
-  buffers.components = prepared.components;
-  buffers.clusters = prepared.clusters;
+  static_cast<MeshAnalysis&>(buffers) = prepared;
   const GLenum error = glGetError();
   if (error != GL_NO_ERROR) {
     glDeleteVertexArrays(1, &buffers.vao);

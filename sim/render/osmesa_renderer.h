@@ -44,6 +44,7 @@
 #include "sim/render/flat_rectangle.h"
 #include "sim/render/mesh_clusters.h"
 #include "sim/render/mesh_components.h"
+#include "sim/render/prepared_mesh.h"
 #include "sim/render/renderer.h"
 
 struct osmesa_context;  // OSMesaContext, kept out of this header so users need no GL headers
@@ -113,18 +114,12 @@ class OsmesaRenderer final : public Renderer {
   bool is_flat_rectangle(MeshHandle mesh) const;
 
  private:
-  struct MeshBuffers {
+  // The GL objects of an uploaded mesh, with its analysis (prepare_mesh) for drawing it.
+  struct MeshBuffers : MeshAnalysis {
     unsigned int vao = 0;
     unsigned int vertex_buffer = 0;
     unsigned int index_buffer = 0;
     int index_count = 0;
-    bool closed = false;  // every edge shared by exactly two triangles, wound oppositely
-    Eigen::Vector3d box_min = Eigen::Vector3d::Zero();  // bounding box in the mesh frame
-    Eigen::Vector3d box_max = Eigen::Vector3d::Zero();
-    std::vector<MeshComponent> components;  // connected parts, each closed or not
-    // Contiguous index ranges, spatially compact, each within one component (its `group`).
-    std::vector<MeshCluster> clusters;
-    std::optional<FlatRectangle> flat;  // the rectangle the mesh tiles, if it is one
   };
   // One framebuffer per resolution seen, so sensors of different sizes can share the renderer
   // without re-creating attachments every frame.

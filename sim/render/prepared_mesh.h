@@ -19,16 +19,22 @@
 
 namespace gaitbench::sim {
 
-struct PreparedMesh {
-  const TriangleMesh* mesh = nullptr;  // positions and labels, as given (not copied)
-  std::vector<uint32_t> indices;       // the mesh's triangles, reordered cluster by cluster
-  // Contiguous ranges of `indices`, spatially compact, each within one component (its `group`).
+// What the renderer keeps of a mesh's analysis for drawing it (OsmesaRenderer's mesh buffers
+// hold one each).
+struct MeshAnalysis {
+  // Contiguous ranges of the reordered indices, spatially compact, each within one component
+  // (its `group`).
   std::vector<MeshCluster> clusters;
   std::vector<MeshComponent> components;  // connected parts, each closed or not
   bool closed = false;  // the whole mesh: every edge shared by two triangles, wound oppositely
   std::optional<FlatRectangle> flat;                  // the rectangle the mesh tiles, if it is one
   Eigen::Vector3d box_min = Eigen::Vector3d::Zero();  // bounding box in the mesh frame
   Eigen::Vector3d box_max = Eigen::Vector3d::Zero();
+};
+
+struct PreparedMesh : MeshAnalysis {
+  const TriangleMesh* mesh = nullptr;  // positions and labels, as given (not copied)
+  std::vector<uint32_t> indices;       // the mesh's triangles, reordered cluster by cluster
 };
 
 // Throws InputError when the mesh is inconsistent (TriangleMesh::check) or has more indices than
